@@ -111,6 +111,21 @@ pub enum Error {
         /// What happened.
         reason: String,
     },
+    /// A triangle refers to a vertex that does not exist.
+    #[error(
+        "invalid mesh: face {face} refers to vertex {index}, but there are {vertices} vertices"
+    )]
+    FaceIndex {
+        /// Index of the triangle.
+        face: usize,
+        /// The offending vertex index.
+        index: i64,
+        /// Number of vertices.
+        vertices: usize,
+    },
+    /// The mesh seen along the view direction covers no area (every triangle is edge-on).
+    #[error("the mesh's projection along the view direction has zero area")]
+    ZeroProjectedArea,
 }
 
 /// Coarse grouping of [`Error`] variants, used to map errors onto exception classes.
@@ -148,6 +163,7 @@ impl Error {
             Error::Contacts { .. } => ErrorCategory::Contacts,
             Error::File { .. } => ErrorCategory::File,
             Error::IterationLimit { .. } | Error::Numerical { .. } => ErrorCategory::Computation,
+            Error::FaceIndex { .. } | Error::ZeroProjectedArea => ErrorCategory::Mesh,
         }
     }
 

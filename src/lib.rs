@@ -40,6 +40,7 @@ pub mod error;
 pub mod grasp2d;
 pub mod grasp3d;
 pub mod gripper;
+pub mod mesh;
 pub mod polygon;
 pub mod spline;
 pub mod vision;
@@ -61,6 +62,7 @@ pub use grasp3d::{
     RotationStep, SolverSettings, TwistOrigin,
 };
 pub use gripper::Gripper;
+pub use mesh::{contacts_3d, silhouette, Mesh, MeshReport, RimPoint, Silhouette};
 pub use spline::{FitOptions, PeriodicSpline, Vec2};
 pub use vision::{
     grey_levels, objects_from_image, objects_from_mask, plan_image, plan_mask, CameraModel,

@@ -51,6 +51,8 @@ from ._core import (
     normal_matrix,
     rotation_step,
 )
+from ._core import Mesh, Silhouette, contacts_3d, silhouette
+from . import shapes
 
 __all__ = [
     "__version__",
@@ -88,4 +90,9 @@ __all__ = [
     "grasp_matrix",
     "normal_matrix",
     "rotation_step",
+    "Mesh",
+    "Silhouette",
+    "contacts_3d",
+    "shapes",
+    "silhouette",
 ]

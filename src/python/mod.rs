@@ -5,6 +5,7 @@ mod contour;
 mod convert;
 mod errors;
 mod grasp3d;
+mod mesh;
 mod plan;
 mod rotation;
 mod vision;
@@ -41,6 +42,7 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rotation::equality_rows_py, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::rotation_step_py, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::delta_gradient_py, m)?)?;
+    mesh::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

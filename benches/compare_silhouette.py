@@ -1,0 +1,159 @@
+"""Silhouette of lumpy (non-convex) meshes: graspar_rs against trimesh's `projected()` in
+both modes and a shapely union of the projected triangles, on the same meshes and views in
+the same process. Prints time ratios and area errors, writes JSON.
+
+Meshes: lumpy spheres (smooth bumps and dents) and jagged spheres (independent radial noise
+of 30 % per vertex), 1k to 200k and 0.5k to 5k triangles. The reference area is that of the outer boundary (holes dropped) of the shapely union of
+all projected triangles of non-zero area.
+
+    python benches/compare_silhouette.py [--out benches/out/compare_silhouette.json]
+        [--frequencies 7 16 32 50 64 100] [--views 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+
+import numpy as np
+import shapely
+import trimesh
+from scipy.spatial.transform import Rotation
+from trimesh.path.polygons import projected as trimesh_projected
+
+import graspar_rs as gr
+from graspar_rs import shapes
+
+
+def timed(f, min_time=0.3, max_runs=200):
+    """Best time of repeated calls (at least one), and the last result."""
+    best, total, runs, out = np.inf, 0.0, 0, None
+    while runs < max_runs and (runs == 0 or total < min_time):
+        t0 = time.perf_counter()
+        out = f()
+        dt = time.perf_counter() - t0
+        best, total, runs = min(best, dt), total + dt, runs + 1
+    return best, out
+
+
+def attempt(f, **kw):
+    """`timed(f)`, or (nan, None) and the error's name when the method raises."""
+    try:
+        return timed(f, **kw) + (None,)
+    except Exception as e:  # a failure is a result here
+        return float("nan"), None, type(e).__name__
+
+
+def exterior_area(geom):
+    if geom is None or geom.is_empty:
+        return 0.0
+    if geom.geom_type == "MultiPolygon":
+        geom = max(geom.geoms, key=lambda g: g.area)
+    return shapely.Polygon(geom.exterior).area
+
+
+def shapely_union(mesh, r):
+    tri = (mesh.vertices @ r.T)[mesh.faces][:, :, :2]
+    u, w = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    area = 0.5 * np.abs(u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0])
+    return shapely.union_all(shapely.polygons(tri[area > 0]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "compare_silhouette.json"))
+    ap.add_argument("--frequencies", type=int, nargs="+", default=[7, 16, 32, 50, 64, 100], help="lumpy meshes, 20 f^2 triangles")
+    ap.add_argument("--jagged-frequencies", type=int, nargs="+", default=[5, 7, 10, 16])
+    ap.add_argument("--views", type=int, default=3)
+    ap.add_argument("--kinds", nargs="+", default=["lumpy", "jagged"], choices=["lumpy", "jagged"])
+    ap.add_argument("--slow-max-faces", type=int, default=210_000, help="skip the shapely and precise trimesh runs above this")
+    args = ap.parse_args()
+
+    rows = []
+    kinds = {
+        "lumpy": lambda f: shapes.lumpy_sphere(1.0, f, 12, 0.5, seed=1),
+        "jagged": lambda f: shapes.noisy_sphere(1.0, f, 0.3, seed=1),
+    }
+    freqs = {"lumpy": args.frequencies, "jagged": args.jagged_frequencies}
+    for kind, f in [(k, f) for k in args.kinds for f in freqs[k]]:
+        mesh = kinds[kind](f)
+        tm = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+        nf = len(mesh.faces)
+        for k, r in enumerate(Rotation.random(args.views, random_state=f).as_matrix()):
+            normal = r[2]  # the view direction Z_g in object coordinates
+            t_ours, s = timed(lambda: gr.silhouette(mesh, r))
+            row = {"kind": kind, "faces": nf, "view": k, "ours_s": t_ours, "ours_area": s.area, "outline_vertices": len(s.outline)}
+            slow = nf <= args.slow_max_faces
+            if slow:
+                t_u, u = timed(lambda: shapely_union(mesh, r), min_time=0.0, max_runs=1)
+                ref = exterior_area(u)
+                row.update(shapely_union_s=t_u, ref_area=ref)
+            t_fast, p_fast, err_fast = attempt(lambda: trimesh_projected(tm, normal), min_time=0.0, max_runs=3)
+            row.update(trimesh_default_s=t_fast, trimesh_default_area=exterior_area(p_fast) if p_fast is not None else float("nan"))
+            if err_fast:
+                row["trimesh_default_error"] = err_fast
+            if slow:
+                t_prec, p_prec, err_prec = attempt(
+                    lambda: trimesh_projected(tm, normal, precise=True), min_time=0.0, max_runs=1
+                )
+                row.update(trimesh_precise_s=t_prec, trimesh_precise_area=exterior_area(p_prec) if p_prec is not None else float("nan"))
+                if err_prec:
+                    row["trimesh_precise_error"] = err_prec
+            rows.append(row)
+            ref = row.get("ref_area", s.area)
+            msg = f"{kind:>6} {nf:>7} faces view {k}: ours {t_ours * 1e3:8.3f} ms (area err {abs(s.area - ref) / ref:.1e})"
+            msg += f" | trimesh default x{t_fast / t_ours:7.1f} (err {abs(row['trimesh_default_area'] - ref) / ref:.1e}{' ' + err_fast if err_fast else ''})"
+            if slow:
+                msg += f" | trimesh precise x{row['trimesh_precise_s'] / t_ours:7.1f} (err {abs(row['trimesh_precise_area'] - ref) / ref:.1e})"
+                msg += f" | shapely union x{row['shapely_union_s'] / t_ours:7.1f}"
+            print(msg, flush=True)
+
+    # summary per size: median ratios and worst area errors
+    print("\nkind    faces   ours[ms]  trimesh-default/ours  trimesh-precise/ours  shapely-union/ours  "
+          "err(ours)  err(trimesh-default)  err(trimesh-precise)")
+    summary = []
+    for kind, nf in sorted({(r["kind"], r["faces"]) for r in rows}):
+        rs = [r for r in rows if r["faces"] == nf and r["kind"] == kind]
+        med = lambda key: float(np.nanmedian([r[key] / r["ours_s"] for r in rs])) if key in rs[0] else None
+        err = lambda key: float(np.nanmax([abs(r[key] - r["ref_area"]) / r["ref_area"] for r in rs])) if "ref_area" in rs[0] and key in rs[0] else None
+        s = {
+            "kind": kind,
+            "faces": nf,
+            "ours_ms": float(np.median([r["ours_s"] for r in rs]) * 1e3),
+            "trimesh_default_ratio": med("trimesh_default_s"),
+            "trimesh_precise_ratio": med("trimesh_precise_s"),
+            "shapely_union_ratio": med("shapely_union_s"),
+            "ours_area_err": err("ours_area"),
+            "trimesh_default_area_err": err("trimesh_default_area"),
+            "trimesh_precise_area_err": err("trimesh_precise_area"),
+            "trimesh_default_failures": sum("trimesh_default_error" in r for r in rs),
+            "views": len(rs),
+        }
+        summary.append(s)
+        fmt = lambda v, spec: format(v, spec) if v is not None else "-"
+        print(f"{kind:>6} {nf:>7}  {s['ours_ms']:8.3f}  {fmt(s['trimesh_default_ratio'], '20.1f')}  {fmt(s['trimesh_precise_ratio'], '20.1f')}  "
+              f"{fmt(s['shapely_union_ratio'], '18.1f')}  {fmt(s['ours_area_err'], '9.1e')}  {fmt(s['trimesh_default_area_err'], '20.1e')}  "
+              f"{fmt(s['trimesh_precise_area_err'], '20.1e')}  {s['trimesh_default_failures']}/{s['views']}")
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as fh:
+        json.dump(
+            {
+                "machine": platform.platform(),
+                "python": platform.python_version(),
+                "trimesh": trimesh.__version__,
+                "shapely": shapely.__version__,
+                "graspar_rs": gr.__version__,
+                "rows": rows,
+                "summary": summary,
+            },
+            fh,
+            indent=1,
+        )
+    print(f"\nwrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,340 @@
+//! The silhouette of a mesh seen along Z_g: the outer boundary of the union of all its
+//! projected triangles (orthographic view, as in the paper).
+//!
+//! Only some edges can lie on that boundary: an edge whose adjacent triangles (those with
+//! non-zero projected area) do not cover both of its sides in the projection — boundary
+//! edges of open meshes, fold (contour-generator) edges, and edges of non-manifold fans.
+//! Across any other edge the union is locally a full disc, and a vertex none of whose edges
+//! qualify is surrounded by its own triangles. These candidate edges contain the union's
+//! boundary and lie inside the union, so the unbounded face of their arrangement is the
+//! unbounded face of the complement of the union: walking it gives the outline without
+//! ever computing the union itself. The candidates come from the mesh's edge topology (built
+//! once per mesh) with one orientation sign per triangle, so the cost per view is linear in
+//! the triangles plus the arrangement of a few hundred or thousand candidates.
+//!
+//! Projected coordinates are put on an integer grid of 2⁻⁴⁰ of the projection's extent,
+//! and every decision (triangle orientation, candidate test, arrangement) is exact on that
+//! grid; the outline's coordinates are then taken from the unrounded projection (mesh
+//! vertices, and crossings of unrounded mesh edges), so they are exact to rounding.
+
+use super::arrangement::{outer_cycles, Origin, COORD_LIMIT};
+use super::trimesh::Mesh;
+use crate::contour::Contour;
+use crate::error::{Error, Result};
+use crate::grasp3d::contacts::Vec3;
+use crate::polygon::signed_area;
+use crate::spline::{FitOptions, Vec2};
+use nalgebra::Matrix3;
+
+/// The silhouette of a mesh in a view: the counter-clockwise outline, with, for every
+/// outline segment, the mesh edges it lies on (for the rim depth, see
+/// [`Silhouette::depth_at`]).
+#[derive(Debug, Clone)]
+pub struct Silhouette {
+    pub(crate) outline: Vec<Vec2>,
+    /// `rim[sources[offsets[k]..offsets[k + 1]]]` are the mesh edges under outline segment `k`
+    pub(crate) offsets: Vec<u32>,
+    pub(crate) sources: Vec<u32>,
+    /// end points of mesh edges in the gripper frame
+    pub(crate) rim: Vec<[Vec3; 2]>,
+    pub(crate) pieces: usize,
+    pub(crate) area: f64,
+    pub(crate) rotation: Matrix3<f64>,
+    pub(crate) candidates: usize,
+}
+
+impl Silhouette {
+    /// The outline: counter-clockwise outer boundary of the union of the projected
+    /// triangles, without a repeated closing point. Consecutive vertices may be collinear
+    /// (where mesh edges meet or cross along the outline).
+    pub fn outline(&self) -> &[Vec2] {
+        &self.outline
+    }
+
+    /// Area enclosed by the outline.
+    pub fn area(&self) -> f64 {
+        self.area
+    }
+
+    /// Number of separate pieces of the projection (outer boundaries not nested inside
+    /// another). The outline is the boundary of the largest by area; when this is more than
+    /// one, the others are left out.
+    pub fn pieces(&self) -> usize {
+        self.pieces
+    }
+
+    /// The rotation from the object frame to the gripper frame this view was taken with.
+    pub fn rotation(&self) -> &Matrix3<f64> {
+        &self.rotation
+    }
+
+    /// Number of candidate edges (mesh edges that can lie on the outline) in this view.
+    pub fn candidate_edges(&self) -> usize {
+        self.candidates
+    }
+
+    /// Radius of the circle with the outline's area.
+    pub fn size(&self) -> f64 {
+        (self.area / std::f64::consts::PI).sqrt()
+    }
+
+    /// The [`Contour`] fitted to the outline.
+    ///
+    /// # Errors
+    /// As [`Contour::from_points`]; an outline that touches itself at a vertex (two pieces
+    /// meeting at one point) is [`Error::SelfIntersecting`].
+    pub fn contour(&self, options: &FitOptions) -> Result<Contour> {
+        let pts: Vec<[f64; 2]> = self.outline.iter().map(|p| [p.x, p.y]).collect();
+        Contour::from_points(&pts, options)
+    }
+}
+
+/// Checks that `r` is a rotation: finite, orthonormal and with determinant +1, within 1e-6.
+///
+/// # Errors
+/// [`Error::NonFinite`] or [`Error::Parameter`] naming `rotation`.
+pub fn check_rotation(r: &Matrix3<f64>) -> Result<()> {
+    if let Some(i) = r.iter().position(|c| !c.is_finite()) {
+        return Err(Error::non_finite("rotation", i));
+    }
+    let err = (r.transpose() * r - Matrix3::identity()).abs().max();
+    if err > 1e-6 {
+        return Err(Error::param(
+            "rotation",
+            format!("must be orthonormal (|RᵀR − I| = {err:.3e} > 1e-6)"),
+        ));
+    }
+    let det = r.determinant();
+    if (det - 1.0).abs() > 1e-6 {
+        return Err(Error::param(
+            "rotation",
+            format!("must have determinant +1 (a rotation, not a reflection), got {det:.6}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Sign of the orientation of three grid points: a floating-point filter, then `i128`.
+#[inline]
+fn orient_sign(a: [i64; 2], b: [i64; 2], c: [i64; 2]) -> i8 {
+    let (ux, uy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
+    let (vx, vy) = ((c[0] - a[0]) as f64, (c[1] - a[1]) as f64);
+    let (p, q) = (ux * vy, uy * vx);
+    let det = p - q;
+    // the differences are exact (|·| < 2^53); the products are rounded once each
+    if det.abs() > 1e-15 * (p.abs() + q.abs()) {
+        return if det > 0.0 { 1 } else { -1 };
+    }
+    let d = (b[0] - a[0]) as i128 * (c[1] - a[1]) as i128
+        - (b[1] - a[1]) as i128 * (c[0] - a[0]) as i128;
+    d.signum() as i8
+}
+
+/// Crossing of segments `p0 p1` and `q0 q1` (which the exact arrangement found to cross),
+/// from unrounded coordinates; the parameter is clamped to the segment.
+fn crossing(p0: Vec2, p1: Vec2, q0: Vec2, q1: Vec2) -> Vec2 {
+    let r = p1 - p0;
+    let s = q1 - q0;
+    let den = r.x * s.y - r.y * s.x;
+    if den == 0.0 {
+        return p0;
+    }
+    let w = q0 - p0;
+    let t = ((w.x * s.y - w.y * s.x) / den).clamp(0.0, 1.0);
+    p0 + r * t
+}
+
+fn inside(poly: &[Vec2], p: Vec2) -> bool {
+    let mut c = false;
+    let n = poly.len();
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {
+            c = !c;
+        }
+    }
+    c
+}
+
+/// The silhouette of `mesh` seen along Z_g, `rotation` taking object coordinates to gripper
+/// coordinates (`p_g = R p`).
+///
+/// Triangles seen edge-on (zero projected area on the grid) cover nothing and are ignored.
+/// Open and non-manifold meshes are fine: the outline is that of whatever triangles there
+/// are. If the projection falls apart into several pieces, the outline is the largest and
+/// [`Silhouette::pieces`] says how many there were.
+///
+/// # Errors
+/// [`Error::NonFinite`] or [`Error::Parameter`] for a rotation that is not one (see
+/// [`check_rotation`]); [`Error::ZeroProjectedArea`] if no triangle covers any area;
+/// [`Error::Numerical`] if the outer-boundary walk fails (a bug, not a property of the
+/// input).
+pub fn silhouette(mesh: &Mesh, rotation: &Matrix3<f64>) -> Result<Silhouette> {
+    check_rotation(rotation)?;
+    let r = rotation;
+    let verts = mesh.vertices();
+    // projection onto the gripper plane, and its bounding box
+    let (rx, ry) = (r.row(0), r.row(1));
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    let xy: Vec<[f64; 2]> = verts
+        .iter()
+        .map(|p| {
+            let q = [
+                rx[0] * p[0] + rx[1] * p[1] + rx[2] * p[2],
+                ry[0] * p[0] + ry[1] * p[1] + ry[2] * p[2],
+            ];
+            for k in 0..2 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+            }
+            q
+        })
+        .collect();
+    let origin = [(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5];
+    let half = (hi[0] - lo[0]).max(hi[1] - lo[1]) * 0.5;
+    if !(half > 0.0 && half.is_finite()) {
+        return Err(Error::ZeroProjectedArea);
+    }
+    // integer grid: |q| <= 2^40; adding and removing 1.5 * 2^52 rounds to nearest
+    let inv = 2f64.powi(40 - half.log2().ceil() as i32);
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let lim = COORD_LIMIT as f64;
+    let grid: Vec<[i64; 2]> = xy
+        .iter()
+        .map(|q| {
+            let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
+            [g(q[0], origin[0]), g(q[1], origin[1])]
+        })
+        .collect();
+    // orientation of every triangle in the projection
+    let faces = mesh.faces();
+    let sign: Vec<i8> = faces
+        .iter()
+        .map(|t| {
+            orient_sign(
+                grid[t[0] as usize],
+                grid[t[1] as usize],
+                grid[t[2] as usize],
+            )
+        })
+        .collect();
+    if sign.iter().all(|&s| s == 0) {
+        return Err(Error::ZeroProjectedArea);
+    }
+    // candidate edges: covered on one side only (by triangles of non-zero projected area);
+    // an entry `face << 1 | forward` covers the left of the edge when the triangle is
+    // counter-clockwise and runs along it, or clockwise and runs against it
+    let topo = mesh.topology();
+    let side = |fe: u32| -> i8 {
+        let s = sign[(fe >> 1) as usize];
+        if fe & 1 == 1 {
+            s
+        } else {
+            -s
+        }
+    };
+    let mut edge_of: Vec<u32> = Vec::new();
+    for &[e, f1, f2] in &topo.pairs {
+        let (a, b) = (side(f1), side(f2));
+        // both sides covered (a = -b != 0), or neither triangle counts
+        if a != -b {
+            edge_of.push(e);
+        }
+    }
+    for &e in &topo.others {
+        let (mut left, mut right) = (false, false);
+        for &fe in
+            &topo.faces[topo.offsets[e as usize] as usize..topo.offsets[e as usize + 1] as usize]
+        {
+            match side(fe) {
+                1 => left = true,
+                -1 => right = true,
+                _ => {}
+            }
+        }
+        if left != right {
+            edge_of.push(e);
+        }
+    }
+    let segs: Vec<([i64; 2], [i64; 2])> = edge_of
+        .iter()
+        .map(|&e| {
+            let [a, b] = topo.ends[e as usize];
+            (grid[a as usize], grid[b as usize])
+        })
+        .collect();
+    let cycles = outer_cycles(&segs).ok_or_else(|| {
+        Error::numerical(
+            "silhouette",
+            "the walk around the outer boundary did not close",
+        )
+    })?;
+    // unrounded coordinates
+    let at = |v: u32| Vec2::new(xy[v as usize][0], xy[v as usize][1]);
+    let seg_xy = |i: u32| -> (Vec2, Vec2) {
+        let [a, b] = topo.ends[edge_of[i as usize] as usize];
+        (at(a), at(b))
+    };
+    let polys: Vec<Vec<Vec2>> = cycles
+        .iter()
+        .map(|c| {
+            c.vertices
+                .iter()
+                .map(|o| match *o {
+                    Origin::End(i, second) => {
+                        let (a, b) = seg_xy(i);
+                        if second {
+                            b
+                        } else {
+                            a
+                        }
+                    }
+                    Origin::Cross(i, j) => {
+                        let (a, b) = seg_xy(i);
+                        let (c, d) = seg_xy(j);
+                        crossing(a, b, c, d)
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let areas: Vec<f64> = polys.iter().map(|p| signed_area(p)).collect();
+    let mut order: Vec<usize> = (0..polys.len()).filter(|&k| areas[k] > 0.0).collect();
+    order.sort_by(|&a, &b| areas[b].total_cmp(&areas[a]));
+    let Some(&best) = order.first() else {
+        return Err(Error::ZeroProjectedArea);
+    };
+    let mut kept: Vec<usize> = Vec::new();
+    for &k in &order {
+        if !kept.iter().any(|&j| inside(&polys[j], polys[k][0])) {
+            kept.push(k);
+        }
+    }
+    // mesh edges under the chosen outline
+    let cycle = &cycles[best];
+    let mut rim: Vec<[Vec3; 2]> = Vec::new();
+    let mut rim_id: std::collections::HashMap<u32, u32> = std::collections::HashMap::new();
+    let mut sources: Vec<u32> = Vec::with_capacity(cycle.sources.len());
+    for &s in &cycle.sources {
+        let id = *rim_id.entry(s).or_insert_with(|| {
+            let [a, b] = topo.ends[edge_of[s as usize] as usize];
+            let p3 = |v: u32| {
+                let p = verts[v as usize];
+                r * Vec3::new(p[0], p[1], p[2])
+            };
+            rim.push([p3(a), p3(b)]);
+            (rim.len() - 1) as u32
+        });
+        sources.push(id);
+    }
+    Ok(Silhouette {
+        outline: polys[best].clone(),
+        offsets: cycle.offsets.clone(),
+        sources,
+        rim,
+        pieces: kept.len(),
+        area: areas[best],
+        rotation: *rotation,
+        candidates: segs.len(),
+    })
+}

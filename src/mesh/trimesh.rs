@@ -1,0 +1,412 @@
+//! A validated triangle mesh on parry's [`TriMesh`], with the edge topology the silhouette
+//! needs.
+//!
+//! Construction drops degenerate triangles (two corners at one position, or three collinear
+//! corners) and duplicate triangles (the same three positions, in any order), and reports how
+//! many went; bad coordinates or indices are errors. Vertices at bit-identical positions are
+//! treated as one vertex for adjacency (STL files repeat them), without changing the arrays
+//! the caller gave.
+
+use crate::error::{Error, Result};
+use parry3d_f64::math::Point;
+use parry3d_f64::shape::TriMesh;
+use std::collections::HashMap;
+
+/// What [`Mesh::new`] found and dropped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct MeshReport {
+    /// Triangles given.
+    pub input_faces: usize,
+    /// Triangles dropped as degenerate: two corners at the same position or collinear corners.
+    pub degenerate_faces: usize,
+    /// Triangles dropped because an earlier triangle has the same three corner positions.
+    pub duplicate_faces: usize,
+    /// Vertices at the same position as an earlier vertex (merged for adjacency only).
+    pub merged_vertices: usize,
+    /// Edges with one adjacent triangle (zero for a closed mesh).
+    pub boundary_edges: usize,
+    /// Edges with more than two adjacent triangles.
+    pub non_manifold_edges: usize,
+}
+
+impl MeshReport {
+    /// Whether every edge has exactly two adjacent triangles.
+    pub fn is_closed_manifold(&self) -> bool {
+        self.boundary_edges == 0 && self.non_manifold_edges == 0
+    }
+}
+
+/// Undirected edges between merged vertices and, per edge, its triangles (compressed rows).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct EdgeTopology {
+    /// Edge end points as merged vertex ids, `a < b`.
+    pub(crate) ends: Vec<[u32; 2]>,
+    /// `faces[offsets[e]..offsets[e + 1]]` are the triangles of edge `e`, each as
+    /// `face << 1 | forward`, `forward` when the triangle runs from `a` to `b`.
+    pub(crate) offsets: Vec<u32>,
+    pub(crate) faces: Vec<u32>,
+    /// The edges with exactly two triangles, `[edge, first, second]` (triangles encoded as
+    /// in `faces`), contiguous for the per-view candidate test.
+    pub(crate) pairs: Vec<[u32; 3]>,
+    /// The other edges (one triangle, or more than two).
+    pub(crate) others: Vec<u32>,
+}
+
+/// A triangle mesh: vertices `(V, 3)`, triangles `(F, 3)` of vertex indices.
+#[derive(Clone)]
+pub struct Mesh {
+    vertices: Vec<[f64; 3]>,
+    faces: Vec<[u32; 3]>,
+    topology: EdgeTopology,
+    report: MeshReport,
+    trimesh: TriMesh,
+    size: f64,
+}
+
+impl std::fmt::Debug for Mesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Mesh")
+            .field("vertices", &self.vertices.len())
+            .field("faces", &self.faces.len())
+            .field("report", &self.report)
+            .finish()
+    }
+}
+
+/// Bit pattern of a position, with -0.0 read as 0.0.
+fn key(p: &[f64; 3]) -> [u64; 3] {
+    p.map(|c| (c + 0.0).to_bits())
+}
+
+impl Mesh {
+    /// A validated mesh.
+    ///
+    /// # Errors
+    /// [`Error::Mesh`] for no vertices, no triangles, or no triangle left after dropping the
+    /// degenerate and duplicate ones; [`Error::NonFinite`] for a NaN or infinite coordinate;
+    /// [`Error::FaceIndex`] for an index that is not a vertex.
+    pub fn new(vertices: Vec<[f64; 3]>, faces: Vec<[u32; 3]>) -> Result<Self> {
+        if vertices.is_empty() {
+            return Err(Error::Mesh {
+                reason: "no vertices".into(),
+            });
+        }
+        if faces.is_empty() {
+            return Err(Error::Mesh {
+                reason: "no triangles".into(),
+            });
+        }
+        if let Some(i) = vertices
+            .iter()
+            .position(|p| !p.iter().all(|c| c.is_finite()))
+        {
+            return Err(Error::non_finite("vertices", i));
+        }
+        let nv = vertices.len();
+        for (f, tri) in faces.iter().enumerate() {
+            if let Some(&i) = tri.iter().find(|&&i| i as usize >= nv) {
+                return Err(Error::FaceIndex {
+                    face: f,
+                    index: i as i64,
+                    vertices: nv,
+                });
+            }
+        }
+        // merge bit-identical positions
+        let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(nv);
+        let merged: Vec<u32> = vertices
+            .iter()
+            .enumerate()
+            .map(|(i, p)| *first.entry(key(p)).or_insert(i as u32))
+            .collect();
+        let merged_vertices = nv - first.len();
+        drop(first);
+        // drop degenerate and duplicate triangles
+        let input_faces = faces.len();
+        let mut seen: HashMap<[u32; 3], ()> = HashMap::with_capacity(faces.len());
+        let mut kept: Vec<[u32; 3]> = Vec::with_capacity(faces.len());
+        let (mut degenerate, mut duplicate) = (0, 0);
+        for tri in faces {
+            let m = tri.map(|i| merged[i as usize]);
+            if m[0] == m[1] || m[1] == m[2] || m[2] == m[0] || collinear(&vertices, &tri) {
+                degenerate += 1;
+                continue;
+            }
+            let mut s = m;
+            s.sort_unstable();
+            if seen.insert(s, ()).is_some() {
+                duplicate += 1;
+                continue;
+            }
+            kept.push(tri);
+        }
+        if kept.is_empty() {
+            return Err(Error::Mesh {
+                reason: format!(
+                    "no usable triangle ({degenerate} degenerate, {duplicate} duplicate)"
+                ),
+            });
+        }
+        let topology = edge_topology(&kept, &merged);
+        let (mut boundary, mut non_manifold) = (0, 0);
+        for e in 0..topology.ends.len() {
+            match topology.offsets[e + 1] - topology.offsets[e] {
+                1 => boundary += 1,
+                2 => {}
+                _ => non_manifold += 1,
+            }
+        }
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &vertices {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let size = 0.5 * (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt();
+        let points: Vec<Point<f64>> = vertices
+            .iter()
+            .map(|p| Point::new(p[0], p[1], p[2]))
+            .collect();
+        let trimesh = TriMesh::new(points, kept.clone()).map_err(|e| Error::Mesh {
+            reason: format!("parry rejected the triangles: {e:?}"),
+        })?;
+        Ok(Self {
+            vertices,
+            faces: kept,
+            topology,
+            report: MeshReport {
+                input_faces,
+                degenerate_faces: degenerate,
+                duplicate_faces: duplicate,
+                merged_vertices,
+                boundary_edges: boundary,
+                non_manifold_edges: non_manifold,
+            },
+            trimesh,
+            size,
+        })
+    }
+
+    /// A mesh from signed indices (as they come from numpy).
+    ///
+    /// # Errors
+    /// As [`Mesh::new`]; a negative index or one beyond `u32` is an [`Error::FaceIndex`].
+    pub fn from_signed(vertices: Vec<[f64; 3]>, faces: &[[i64; 3]]) -> Result<Self> {
+        let nv = vertices.len();
+        let mut out = Vec::with_capacity(faces.len());
+        for (f, tri) in faces.iter().enumerate() {
+            let mut t = [0u32; 3];
+            for k in 0..3 {
+                let i = tri[k];
+                if i < 0 || i as u64 >= nv as u64 || i > u32::MAX as i64 {
+                    return Err(Error::FaceIndex {
+                        face: f,
+                        index: i,
+                        vertices: nv,
+                    });
+                }
+                t[k] = i as u32;
+            }
+            out.push(t);
+        }
+        Self::new(vertices, out)
+    }
+
+    /// Vertex positions as given.
+    pub fn vertices(&self) -> &[[f64; 3]] {
+        &self.vertices
+    }
+
+    /// The triangles kept (degenerate and duplicate ones dropped), in input order.
+    pub fn faces(&self) -> &[[u32; 3]] {
+        &self.faces
+    }
+
+    /// What construction found and dropped.
+    pub fn report(&self) -> &MeshReport {
+        &self.report
+    }
+
+    /// The parry mesh (for point and ray queries).
+    pub fn trimesh(&self) -> &TriMesh {
+        &self.trimesh
+    }
+
+    /// Half the diagonal of the bounding box.
+    pub fn size(&self) -> f64 {
+        self.size
+    }
+
+    /// Distance from a point to the mesh surface (parry's point query).
+    pub fn distance(&self, p: [f64; 3]) -> f64 {
+        use parry3d_f64::query::PointQuery;
+        self.trimesh
+            .distance_to_local_point(&Point::new(p[0], p[1], p[2]), false)
+    }
+
+    /// Signed volume enclosed (positive when the triangles are counter-clockwise seen from
+    /// outside; meaningful for closed meshes only).
+    pub fn signed_volume(&self) -> f64 {
+        let o = self.vertices[self.faces[0][0] as usize];
+        self.faces
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| {
+                    let p = self.vertices[i as usize];
+                    [p[0] - o[0], p[1] - o[1], p[2] - o[2]]
+                });
+                a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                    + a[2] * (b[0] * c[1] - b[1] * c[0])
+            })
+            .sum::<f64>()
+            / 6.0
+    }
+
+    pub(crate) fn topology(&self) -> &EdgeTopology {
+        &self.topology
+    }
+}
+
+/// Corners on one line: the cross product of two sides is below rounding of their lengths.
+fn collinear(v: &[[f64; 3]], t: &[u32; 3]) -> bool {
+    let [a, b, c] = t.map(|i| v[i as usize]);
+    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let x = [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ];
+    let n2 = x.iter().map(|c| c * c).sum::<f64>();
+    let l2 = u.iter().map(|c| c * c).sum::<f64>() * w.iter().map(|c| c * c).sum::<f64>();
+    n2 <= 1e-24 * l2
+}
+
+fn edge_topology(faces: &[[u32; 3]], merged: &[u32]) -> EdgeTopology {
+    // (a, b, face << 1 | forward), sorted by edge
+    let mut half: Vec<(u64, u32)> = Vec::with_capacity(faces.len() * 3);
+    for (f, t) in faces.iter().enumerate() {
+        let m = t.map(|i| merged[i as usize]);
+        for k in 0..3 {
+            let (a, b) = (m[k], m[(k + 1) % 3]);
+            let (lo, hi, fwd) = if a < b { (a, b, 1) } else { (b, a, 0) };
+            half.push((((lo as u64) << 32) | hi as u64, ((f as u32) << 1) | fwd));
+        }
+    }
+    half.sort_unstable();
+    let mut topo = EdgeTopology {
+        ends: Vec::with_capacity(half.len() / 2 + 1),
+        offsets: Vec::with_capacity(half.len() / 2 + 2),
+        faces: Vec::with_capacity(half.len()),
+        pairs: Vec::with_capacity(half.len() / 2),
+        others: Vec::new(),
+    };
+    let mut prev = u64::MAX;
+    for (k, f) in half {
+        if k != prev {
+            topo.offsets.push(topo.faces.len() as u32);
+            topo.ends.push([(k >> 32) as u32, k as u32]);
+            prev = k;
+        }
+        topo.faces.push(f);
+    }
+    topo.offsets.push(topo.faces.len() as u32);
+    for e in 0..topo.ends.len() {
+        let (a, b) = (topo.offsets[e] as usize, topo.offsets[e + 1] as usize);
+        if b - a == 2 {
+            topo.pairs
+                .push([e as u32, topo.faces[a], topo.faces[a + 1]]);
+        } else {
+            topo.others.push(e as u32);
+        }
+    }
+    topo
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tetra() -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+        (
+            vec![
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
+            vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        )
+    }
+
+    #[test]
+    fn tetrahedron_is_closed_and_has_positive_volume() {
+        let (v, f) = tetra();
+        let m = Mesh::new(v, f).unwrap();
+        assert!(m.report().is_closed_manifold());
+        assert_eq!(m.topology().ends.len(), 6);
+        assert!((m.signed_volume() - 1.0 / 6.0).abs() < 1e-15);
+        assert!(m.distance([0.2, 0.2, 0.0]) < 1e-15);
+        assert!((m.distance([0.2, 0.2, -0.5]) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn drops_and_errors() {
+        let (v, mut f) = tetra();
+        f.push([0, 0, 1]); // repeated index
+        f.push([1, 0, 2]); // duplicate of [0, 2, 1], other orientation
+        let mut v2 = v.clone();
+        v2.push([2.0, 0.0, 0.0]);
+        f.push([0, 1, 4]); // collinear
+        let m = Mesh::new(v2, f).unwrap();
+        assert_eq!(m.report().degenerate_faces, 2);
+        assert_eq!(m.report().duplicate_faces, 1);
+        assert_eq!(m.faces().len(), 4);
+        assert!(matches!(
+            Mesh::new(v.clone(), vec![[0, 1, 9]]),
+            Err(Error::FaceIndex {
+                face: 0,
+                index: 9,
+                ..
+            })
+        ));
+        assert!(matches!(
+            Mesh::from_signed(v.clone(), &[[0, -1, 2]]),
+            Err(Error::FaceIndex { index: -1, .. })
+        ));
+        let mut nan = v.clone();
+        nan[2][1] = f64::NAN;
+        assert!(matches!(
+            Mesh::new(nan, vec![[0, 1, 2]]),
+            Err(Error::NonFinite { index: 2, .. })
+        ));
+        assert!(matches!(Mesh::new(vec![], vec![]), Err(Error::Mesh { .. })));
+        assert!(matches!(
+            Mesh::new(v.clone(), vec![]),
+            Err(Error::Mesh { .. })
+        ));
+        assert!(matches!(
+            Mesh::new(v, vec![[0, 0, 1]]),
+            Err(Error::Mesh { .. })
+        ));
+    }
+
+    #[test]
+    fn unwelded_copies_share_edges() {
+        // two triangles of a square with separate corner copies (as in STL)
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
+        let m = Mesh::new(v, vec![[0, 1, 2], [3, 4, 5]]).unwrap();
+        assert_eq!(m.report().merged_vertices, 2);
+        assert_eq!(m.topology().ends.len(), 5);
+        assert_eq!(m.report().boundary_edges, 4);
+    }
+}
