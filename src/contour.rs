@@ -389,16 +389,12 @@ impl Contour {
         }
         let m = self.spline.len();
         let n = (8 * m).max(512);
-        let pts: Vec<Vec2> = (0..n)
-            .map(|k| {
-                let x = k as f64 / n as f64;
-                self.point(x) - self.normal(x) * r
-            })
-            .collect();
+        let pts = self.offset_samples(r, n);
         let poly = if find_self_intersection(&pts).is_none() {
             pts
         } else {
-            let segs: Vec<(Vec2, Vec2)> = (0..n).map(|i| (pts[i], pts[(i + 1) % n])).collect();
+            let k = pts.len();
+            let segs: Vec<(Vec2, Vec2)> = (0..k).map(|i| (pts[i], pts[(i + 1) % k])).collect();
             outer_boundary(&segs).ok_or_else(|| {
                 Error::numerical("offset_outward", "could not extract the outer boundary")
             })?
@@ -408,7 +404,62 @@ impl Contour {
             control_points: Some(m.min(raw.len())),
             ..Default::default()
         };
-        Contour::from_points(&raw, &opts)
+        // Where the contour is concave with a radius under r, the offset has a real concave
+        // corner (two offset branches meet); a least-squares spline through it can ring into a
+        // tiny loop. Then smooth a little: an RMS of 1e-4 and 1e-3 of the size is far below
+        // what a finger can feel.
+        let first = Contour::from_points(&raw, &opts);
+        if first.is_ok() {
+            return first;
+        }
+        let size = self.size();
+        for rel in [1e-4, 1e-3] {
+            let smoothed = FitOptions {
+                smoothing: Some(rel * size),
+                ..opts.clone()
+            };
+            if let Ok(c) = Contour::from_points(&raw, &smoothed) {
+                return Ok(c);
+            }
+        }
+        first
+    }
+
+    /// Points of the curve offset outward by `r`: `n` even steps in the parameter, each step
+    /// subdivided (at most 64-fold) until the normal turns by less than `MAX_OFFSET_TURN`
+    /// across it, so that the arc an offset sweeps around a sharp corner of the contour is
+    /// sampled as finely as the rest.
+    fn offset_samples(&self, r: f64, n: usize) -> Vec<Vec2> {
+        const MAX_OFFSET_TURN: f64 = 0.05;
+        const MAX_DEPTH: u32 = 6;
+        let at = |x: f64| (self.point(x) - self.normal(x) * r, self.normal(x));
+        let mut out = Vec::with_capacity(2 * n);
+        for k in 0..n {
+            let (x0, x1) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+            let (p0, n0) = at(x0);
+            out.push(p0);
+            // depth-first subdivision of [x0, x1], emitting interior points in order
+            let mut stack: Vec<(f64, f64, Vec2, u32)> = vec![(x0, x1 % 1.0, n0, 0)];
+            let mut pending: Vec<(f64, f64, Vec2, u32)> = Vec::new();
+            while let Some((a, b, na, depth)) = stack.pop() {
+                let nb = self.normal(b);
+                let turn = na.perp(&nb).atan2(na.dot(&nb)).abs();
+                if turn <= MAX_OFFSET_TURN || depth >= MAX_DEPTH {
+                    continue;
+                }
+                let bb = if b == 0.0 { 1.0 } else { b };
+                let mid = 0.5 * (a + bb);
+                let (pm, nm) = at(mid);
+                // right half first on the stack so the left half is emitted first
+                pending.push((mid, 0.0, pm, depth));
+                stack.push((mid, b, nm, depth + 1));
+                stack.push((a, mid, na, depth + 1));
+            }
+            // the subdivision points, sorted by parameter
+            pending.sort_by(|u, v| u.0.total_cmp(&v.0));
+            out.extend(pending.into_iter().map(|t| t.2));
+        }
+        out
     }
 }
 

@@ -640,3 +640,78 @@ fn contacts_of_a_planned_grasp() {
         Err(Error::Contacts { .. })
     ));
 }
+
+/// A face seen exactly edge-on (the cone's base from the side) puts many mesh edges on one
+/// line; the outline must run straight along it, not out and back (a zero-width zigzag that
+/// the contour fit rejects as self-intersecting), and the rim depth under it must still work.
+#[test]
+fn edge_on_face_gives_a_straight_outline() {
+    let cone = shapes::mineral_cone(20.0, 40.0, 4.0, 96).unwrap();
+    // the cone's axis (object z) perpendicular to the view, the base's line slanted in the
+    // image (so that the grid rounding moves its points off the line)
+    let r = *(Rotation3::from_axis_angle(&Vector3::z_axis(), 0.37)
+        * Rotation3::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2))
+    .matrix();
+    let s = silhouette(&cone, &r).unwrap();
+    let o = s.outline();
+    let n = o.len();
+    for k in 0..n {
+        let (a, b, c) = (o[(k + n - 1) % n], o[k], o[(k + 1) % n]);
+        let (e1, e2) = (b - a, c - b);
+        assert!(e1.norm() > 0.0, "repeated vertex {k}");
+        let sine = (e1.x * e2.y - e1.y * e2.x).abs() / (e1.norm() * e2.norm());
+        assert!(
+            !(e1.dot(&e2) < 0.0 && sine < 1e-6),
+            "the outline doubles back at vertex {k}"
+        );
+    }
+    // the side view of a cone is a triangle with a rounded tip: its base 40 long, along the
+    // image of the object's x axis
+    let base = r * Vector3::new(1.0, 0.0, 0.0);
+    let u = Vec2::new(base.x, base.y).normalize();
+    let along: Vec<f64> = o.iter().map(|p| p.dot(&u)).collect();
+    let width = along.iter().cloned().fold(f64::MIN, f64::max)
+        - along.iter().cloned().fold(f64::MAX, f64::min);
+    assert!((width - 40.0).abs() < 1e-9, "width {width}");
+    check_union_boundary(&cone, &r, "edge-on cone");
+    let contour = s.contour(&FitOptions::default()).unwrap();
+    assert!((contour.area() - s.area()).abs() < 1e-3 * s.area());
+    let plan = plan_2d(&contour, &Gripper::new(60.0, 2.0, 1.5).unwrap()).unwrap();
+    let best = plan.best().expect("a feasible grasp on the side view");
+    contacts_3d(best, &s).unwrap();
+}
+
+/// A view of the cone whose fitted contour has a near-cusp at a sharp corner (curvature
+/// radius ~1e-5 of the size): offsetting it by the finger radius must still give a contour.
+/// It failed with "the fitted spline self-intersects" before the offset was sampled along
+/// the arc it sweeps around the corner and retried with a little smoothing.
+#[test]
+fn finger_offset_survives_a_sharp_corner() {
+    let cone = shapes::mineral_cone(20.0, 40.0, 4.0, 96).unwrap();
+    let r = Matrix3::new(
+        -0.5245693138166106,
+        0.45521244865089905,
+        0.7194502495622773,
+        0.2705857612590339,
+        0.8903789316282614,
+        -0.36607199280522,
+        -0.807223872792325,
+        0.002642859392497231,
+        -0.5902394721537962,
+    );
+    let contour = silhouette(&cone, &r)
+        .unwrap()
+        .contour(&FitOptions::default())
+        .unwrap();
+    let mut last = 0.0;
+    for rf in [0.0, 0.5, 1.0, 1.5] {
+        let plan = plan_2d(&contour, &Gripper::new(60.0, 2.0, rf).unwrap()).unwrap();
+        let d = plan.best().expect("a feasible grasp").delta;
+        // the finger-axis radius grows with the finger radius, by about r_f
+        assert!(d > last);
+        if rf > 0.0 {
+            assert!((d - last - 0.5).abs() < 0.05, "δ {d} after {last}");
+        }
+        last = d;
+    }
+}

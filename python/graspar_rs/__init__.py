@@ -53,6 +53,13 @@ from ._core import (
 )
 from ._core import Mesh, Silhouette, contacts_3d, silhouette
 from . import shapes
+from .viewpoint import (
+    CallbackViewSource,
+    LoopResult,
+    MeshViewSource,
+    ViewpointLoop,
+    attractive_region_map,
+)
 
 __all__ = [
     "__version__",
@@ -95,4 +102,9 @@ __all__ = [
     "contacts_3d",
     "shapes",
     "silhouette",
+    "CallbackViewSource",
+    "LoopResult",
+    "MeshViewSource",
+    "ViewpointLoop",
+    "attractive_region_map",
 ]

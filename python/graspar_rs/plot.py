@@ -8,7 +8,7 @@ import numpy as np
 
 from ._core import Contour, Grasp2D, Plan2D
 
-__all__ = ["plot_plan", "plot_landscape"]
+__all__ = ["plot_delta_per_view", "plot_landscape", "plot_plan", "plot_region_map", "plot_view_sphere"]
 
 
 def _plt() -> Any:
@@ -94,4 +94,97 @@ def plot_landscape(plan: Plan2D, ax: Optional[Any] = None, *, title: Optional[st
     ax.set_ylabel("δ")
     ax.legend(fontsize=8)
     ax.set_title(title or "opening radius over orientation")
+    return ax
+
+
+def _camera_path(result: Any) -> np.ndarray:
+    from .viewpoint import camera_position
+
+    return np.array([camera_position(v.rotation) for v in result.views if v.rotation is not None])
+
+
+def plot_view_sphere(results: Any, ax: Optional[Any] = None, *, labels: Optional[Any] = None, title: Optional[str] = None) -> Any:
+    """The camera's path on the view sphere, in object coordinates (paper Fig. 6), for one
+    :class:`~graspar_rs.viewpoint.LoopResult` or a list of them (mesh sources only)."""
+    plt = _plt()
+    if not isinstance(results, (list, tuple)):
+        results = [results]
+    if ax is None:
+        fig = plt.figure(figsize=(6, 6))
+        ax = fig.add_subplot(projection="3d")
+    u, v = np.mgrid[0 : 2 * np.pi : 48j, 0 : np.pi : 24j]
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.85", lw=0.4)
+    for k, res in enumerate(results):
+        path = _camera_path(res)
+        if len(path) == 0:
+            continue
+        name = labels[k] if labels is not None else f"run {k + 1}"
+        color = f"C{k % 10}"
+        ax.plot(path[:, 0], path[:, 1], path[:, 2], "-o", color=color, ms=3, lw=1.5, label=name)
+        ax.scatter(*path[0], color=color, marker="s", s=40)
+        best = res.best
+        if best is not None and best.rotation is not None:
+            from .viewpoint import camera_position
+
+            ax.scatter(*camera_position(best.rotation), color=color, marker="*", s=160, edgecolor="k")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    ax.set_box_aspect((1, 1, 1))
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(title or "camera path on the view sphere (square: start, star: best view)")
+    return ax
+
+
+def plot_delta_per_view(results: Any, ax: Optional[Any] = None, *, labels: Optional[Any] = None, title: Optional[str] = None) -> Any:
+    """δ of the tracked grasp at every view (paper Fig. 7); hollow markers for views whose
+    grasp is not feasible, a star at each run's best view."""
+    plt = _plt()
+    if not isinstance(results, (list, tuple)):
+        results = [results]
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7, 4))
+    for k, res in enumerate(results):
+        d = res.deltas
+        idx = np.arange(len(d))
+        color = f"C{k % 10}"
+        name = labels[k] if labels is not None else f"run {k + 1}"
+        ax.plot(idx, d, "-", color=color, lw=1.2, label=f"{name}: {res.reason}, {res.moves} moves")
+        feas = np.array([v.feasible for v in res.views])
+        ax.plot(idx[feas], d[feas], "o", color=color, ms=4)
+        ax.plot(idx[~feas], d[~feas], "o", mfc="none", color=color, ms=4)
+        if res.best is not None:
+            ax.plot(res.best.index, res.best.delta, "*", color=color, ms=12, mec="k")
+    ax.set_xlabel("view")
+    ax.set_ylabel("δ")
+    ax.legend(fontsize=8)
+    ax.set_title(title or "opening radius δ per view")
+    return ax
+
+
+def plot_region_map(region: Any, ax: Optional[Any] = None, *, results: Any = None, title: Optional[str] = None) -> Any:
+    """δ of the best feasible grasp over camera positions (paper Fig. 5), from
+    :func:`~graspar_rs.viewpoint.attractive_region_map`; loop paths drawn on top if given."""
+    plt = _plt()
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 4.5))
+    az, po = np.degrees(region.azimuth), np.degrees(region.polar)
+    d = np.ma.masked_invalid(region.delta)
+    mesh = ax.pcolormesh(az, po, d, shading="nearest", cmap="viridis")
+    plt.colorbar(mesh, ax=ax, label="δ of the best feasible grasp")
+    if results is not None:
+        if not isinstance(results, (list, tuple)):
+            results = [results]
+        for k, res in enumerate(results):
+            path = _camera_path(res)
+            if len(path) == 0:
+                continue
+            p = np.degrees(np.arccos(np.clip(path[:, 2], -1, 1)))
+            a = np.degrees(np.arctan2(path[:, 1], path[:, 0])) % 360
+            ax.plot(a, p, "-o", color=f"C{(k + 1) % 10}", ms=3, lw=1.2, label=f"run {k + 1}")
+        ax.legend(fontsize=8)
+    ax.set_xlabel("camera azimuth (degrees)")
+    ax.set_ylabel("camera polar angle (degrees)")
+    ax.invert_yaxis()
+    ax.set_title(title or "attractive regions: δ over view directions (blank: no feasible grasp)")
     return ax

@@ -524,7 +524,14 @@ impl RotationSolver {
         } else {
             f64::NAN
         };
-        let named = RotationStatus::from_solver(status, rate, options.stationary_rate);
+        let mut named = RotationStatus::from_solver(status, rate, options.stationary_rate);
+        // A positive optimum of a linear objective over the unit ball lies on the sphere; an
+        // interior-point answer well inside it means the optimum is zero and `rate` is the
+        // solver's tolerance showing through (seen at rates of ~1e-7 with |x| ~ 5e-7).
+        let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if named == RotationStatus::Optimal && norm < 0.5 {
+            named = RotationStatus::Stationary;
+        }
         let twist = [x[0], x[1], x[2], x[3] / ell, x[4] / ell, x[5] / ell];
         let wxy = x[3].hypot(x[4]);
         let axis = if named == RotationStatus::Optimal && wxy > options.stationary_rate {

@@ -80,14 +80,44 @@ impl Silhouette {
 
     /// The [`Contour`] fitted to the outline.
     ///
+    /// An outline with few vertices (a polyhedron's) is a poor sample of its own curve for
+    /// the least-squares fit: the spline would cut its corners by a large fraction of the
+    /// size. So every edge longer than `perimeter / OUTLINE_SAMPLES` is subdivided evenly
+    /// first; the outline's own vertices are kept. Dense outlines are fitted as they are.
+    ///
     /// # Errors
     /// As [`Contour::from_points`]; an outline that touches itself at a vertex (two pieces
     /// meeting at one point) is [`Error::SelfIntersecting`].
     pub fn contour(&self, options: &FitOptions) -> Result<Contour> {
-        let pts: Vec<[f64; 2]> = self.outline.iter().map(|p| [p.x, p.y]).collect();
-        Contour::from_points(&pts, options)
+        Contour::from_points(&self.fit_points(), options)
+    }
+
+    /// The points [`Silhouette::contour`] fits: the outline with long edges subdivided.
+    pub fn fit_points(&self) -> Vec<[f64; 2]> {
+        let k = self.outline.len();
+        let edge = |i: usize| self.outline[(i + 1) % k] - self.outline[i];
+        let perimeter: f64 = (0..k).map(|i| edge(i).norm()).sum();
+        let h = perimeter / OUTLINE_SAMPLES as f64;
+        let mut pts: Vec<[f64; 2]> = Vec::with_capacity(k + OUTLINE_SAMPLES);
+        for i in 0..k {
+            let (p, e) = (self.outline[i], edge(i));
+            let pieces = if h > 0.0 && h.is_finite() {
+                // bounded: the pieces of all edges add up to at most k + OUTLINE_SAMPLES
+                ((e.norm() / h).ceil() as usize).clamp(1, OUTLINE_SAMPLES)
+            } else {
+                1
+            };
+            for j in 0..pieces {
+                let q = p + e * (j as f64 / pieces as f64);
+                pts.push([q.x, q.y]);
+            }
+        }
+        pts
     }
 }
+
+/// Subdivision of long outline edges before the fit (see [`Silhouette::contour`]).
+pub const OUTLINE_SAMPLES: usize = 256;
 
 /// Checks that `r` is a rotation: finite, orthonormal and with determinant +1, within 1e-6.
 ///
@@ -312,10 +342,12 @@ pub fn silhouette(mesh: &Mesh, rotation: &Matrix3<f64>) -> Result<Silhouette> {
     }
     // mesh edges under the chosen outline
     let cycle = &cycles[best];
+    let (outline, offsets, edge_sources) =
+        remove_spikes(&polys[best], &cycle.offsets, &cycle.sources);
     let mut rim: Vec<[Vec3; 2]> = Vec::new();
     let mut rim_id: std::collections::HashMap<u32, u32> = std::collections::HashMap::new();
-    let mut sources: Vec<u32> = Vec::with_capacity(cycle.sources.len());
-    for &s in &cycle.sources {
+    let mut sources: Vec<u32> = Vec::with_capacity(edge_sources.len());
+    for &s in &edge_sources {
         let id = *rim_id.entry(s).or_insert_with(|| {
             let [a, b] = topo.ends[edge_of[s as usize] as usize];
             let p3 = |v: u32| {
@@ -328,8 +360,8 @@ pub fn silhouette(mesh: &Mesh, rotation: &Matrix3<f64>) -> Result<Silhouette> {
         sources.push(id);
     }
     Ok(Silhouette {
-        outline: polys[best].clone(),
-        offsets: cycle.offsets.clone(),
+        outline,
+        offsets,
         sources,
         rim,
         pieces: kept.len(),
@@ -337,4 +369,95 @@ pub fn silhouette(mesh: &Mesh, rotation: &Matrix3<f64>) -> Result<Silhouette> {
         rotation: *rotation,
         candidates: segs.len(),
     })
+}
+
+/// Sine of the turn below which a reversal of direction at a vertex is a spike of zero width.
+const SPIKE_SINE: f64 = 1e-9;
+
+/// Removes repeated vertices and zero-width spikes (the walk going out and back along one
+/// line) from a cycle, merging the mesh edges of the segments it joins.
+///
+/// Why: a face seen exactly edge-on (a cone's base seen from the side) puts many mesh edges on
+/// one line. On the integer grid their end points are off that line by a grid unit, so the
+/// exact outer boundary there is a zigzag one unit wide, which in the unrounded coordinates is
+/// a run of out-and-back spikes along the line. They enclose no area, but a polygon that
+/// doubles back on itself is not a simple curve for the fit. One pass with a stack, then the
+/// wrap-around: O(n).
+fn remove_spikes(
+    poly: &[Vec2],
+    offsets: &[u32],
+    sources: &[u32],
+) -> (Vec<Vec2>, Vec<u32>, Vec<u32>) {
+    let n = poly.len();
+    let seg = |k: usize| -> Vec<u32> {
+        match (offsets.get(k), offsets.get(k + 1)) {
+            (Some(&a), Some(&b)) => sources
+                .get(a as usize..b as usize)
+                .map(<[u32]>::to_vec)
+                .unwrap_or_default(),
+            _ => Vec::new(),
+        }
+    };
+    let spike = |a: Vec2, b: Vec2, c: Vec2| -> bool {
+        let (e1, e2) = (b - a, c - b);
+        let cross = e1.x * e2.y - e1.y * e2.x;
+        let dot = e1.dot(&e2);
+        dot < 0.0 && cross.abs() <= SPIKE_SINE * e1.norm() * e2.norm()
+    };
+    // stack entries: a vertex and the mesh edges of the segment leaving it
+    let mut st: Vec<(Vec2, Vec<u32>)> = Vec::with_capacity(n);
+    for k in 0..n {
+        let (v, s) = (poly[k], seg(k));
+        if let Some(last) = st.last_mut() {
+            if last.0 == v {
+                last.1.extend(s);
+                continue;
+            }
+        }
+        while st.len() >= 2 && spike(st[st.len() - 2].0, st[st.len() - 1].0, v) {
+            if let Some((_, t)) = st.pop() {
+                if let Some(last) = st.last_mut() {
+                    last.1.extend(t);
+                }
+            }
+        }
+        st.push((v, s));
+    }
+    // the wrap-around: last → first
+    loop {
+        let m = st.len();
+        if m < 4 {
+            break;
+        }
+        if st[m - 1].0 == st[0].0 || spike(st[m - 2].0, st[m - 1].0, st[0].0) {
+            if let Some((_, t)) = st.pop() {
+                if let Some(last) = st.last_mut() {
+                    last.1.extend(t);
+                }
+            }
+        } else if spike(st[m - 1].0, st[0].0, st[1].0) {
+            let (_, t) = st.remove(0);
+            if let Some(last) = st.last_mut() {
+                last.1.extend(t);
+            }
+        } else {
+            break;
+        }
+    }
+    if st.len() < 3 {
+        // nothing sensible is left: keep the cycle as it was
+        return (poly.to_vec(), offsets.to_vec(), sources.to_vec());
+    }
+    let mut out_offsets = Vec::with_capacity(st.len() + 1);
+    let mut out_sources = Vec::new();
+    let mut outline = Vec::with_capacity(st.len());
+    out_offsets.push(0u32);
+    for (v, mut s) in st {
+        s.sort_unstable();
+        s.dedup();
+        out_sources.extend(s);
+        out_offsets.push(out_sources.len() as u32);
+        outline.push(v);
+    }
+    (outline, out_offsets, out_sources)
 }

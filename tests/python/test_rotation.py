@@ -10,7 +10,7 @@ import itertools
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 import graspar_rs as gr
 
@@ -133,6 +133,8 @@ def grasp_origin(c):
 
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), spread=st.floats(0.0, 1.3))
+# a zero optimum answered from inside the ball with a rate just above stationary_rate
+@example(seed=76, spread=1.125)
 def test_rate_matches_face_enumeration(seed, spread):
     c = random_contacts(np.random.default_rng(seed), spread)
     step = gr.rotation_step(c)

@@ -1,0 +1,73 @@
+"""The viewpoint loop's two strategies side by side: camera moves, views and the final δ of
+the fixed 9° schedule (the paper's) and of the adaptive rule, from the same starts, on the
+paper's cone-like mineral and on lumpy and crushed rocks.
+
+    python benches/loop_strategies.py [--starts 6] [--out benches/out/loop_strategies.json]
+"""
+
+import argparse
+import json
+import os
+import statistics
+
+import numpy as np
+
+import graspar_rs as gr
+from graspar_rs import shapes
+from graspar_rs.viewpoint import MeshViewSource, ViewpointLoop, rotation_about
+
+
+def objects():
+    yield "mineral cone", shapes.mineral_cone(1.0, 2.0, 0.2, 96), gr.Gripper(3.0, 0.05)
+    for seed in range(3):
+        yield f"lumpy rock {seed}", shapes.lumpy_sphere(1.0, 16, 8, 0.35, seed), gr.Gripper(3.0, 0.05)
+    for seed in range(2):
+        yield f"crushed rock {seed}", shapes.rock(1.0, 48, seed), gr.Gripper(3.0, 0.05)
+
+
+def starts(count, seed=11):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        axis = rng.normal(size=3)
+        yield rotation_about(axis, rng.uniform(0.3, 2.5))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--starts", type=int, default=6)
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "loop_strategies.json"))
+    args = ap.parse_args()
+    rows = []
+    print(f"{'object':16s} {'start':>5s} {'fixed moves':>11s} {'adaptive moves':>14s} {'fixed δ':>9s} {'adaptive δ':>10s} {'fixed':>10s} {'adaptive':>10s}")
+    for name, mesh, gripper in objects():
+        for k, r0 in enumerate(starts(args.starts)):
+            out = {}
+            for strategy in ("fixed", "adaptive"):
+                res = ViewpointLoop(MeshViewSource(mesh), gripper, strategy=strategy).run(r0)
+                best = res.best
+                out[strategy] = {
+                    "moves": res.moves,
+                    "views": len(res.views),
+                    "reason": res.reason,
+                    "best_delta": None if best is None else best.delta,
+                    "final_delta": float(res.views[-1].delta),
+                    "monotone": bool(np.all(np.diff(res.deltas[: (best.index + 1) if best else 1]) < 0)) if best else None,
+                }
+            rows.append({"object": name, "start": k, **out})
+            f, a = out["fixed"], out["adaptive"]
+            fd = f"{f['best_delta']:.5f}" if f["best_delta"] else "-"
+            ad = f"{a['best_delta']:.5f}" if a["best_delta"] else "-"
+            print(f"{name:16s} {k:5d} {f['moves']:11d} {a['moves']:14d} {fd:>9s} {ad:>10s} {f['reason']:>10s} {a['reason']:>10s}")
+    both = [r for r in rows if r["fixed"]["best_delta"] and r["adaptive"]["best_delta"]]
+    fewer = sum(r["adaptive"]["moves"] < r["fixed"]["moves"] for r in both)
+    lower = sum(r["adaptive"]["best_delta"] <= r["fixed"]["best_delta"] * (1 + 1e-9) for r in both)
+    ratio = statistics.median(r["adaptive"]["moves"] / max(r["fixed"]["moves"], 1) for r in both)
+    print(f"\nadaptive used fewer moves in {fewer}/{len(both)} runs (median ratio {ratio:.2f}), "
+          f"ended at a δ no higher than fixed in {lower}/{len(both)}")
+    os.makedirs(os.path.dirname(args.out), exist_ok=True)
+    with open(args.out, "w") as fh:
+        json.dump({"rows": rows, "fewer_moves": fewer, "lower_or_equal_delta": lower, "runs": len(both), "median_move_ratio": ratio}, fh, indent=2)
+
+
+if __name__ == "__main__":
+    main()
