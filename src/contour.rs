@@ -230,10 +230,22 @@ impl Contour {
             speeds.push(d.norm());
         }
         let mean_speed = speeds.iter().sum::<f64>() / n as f64;
-        if let Some(k) = speeds.iter().position(|&s| s < 1e-6 * mean_speed) {
-            return Err(Error::SplineSelfIntersecting {
-                detail: format!("cusp near parameter {:.4}", k as f64 / n as f64),
-            });
+        // A cusp, or a loop too small for the polyline below to see: the speed nearly
+        // vanishes, or the tangent turns by more than 90° within a sixteenth of a span
+        // (a corner far sharper than the data can hold; seen where adaptive knots crowd a
+        // polyhedron's corner). Checked on a finer grid than the crossing test.
+        let fine = 16 * local.len();
+        let mut prev: Option<Vec2> = None;
+        for k in 0..=fine {
+            let u = (k % fine) as f64 / fine as f64;
+            let d = local.eval1(u).1;
+            let turned = prev.is_some_and(|q| q.dot(&d) <= 0.0);
+            if d.norm() < 1e-3 * mean_speed || turned {
+                return Err(Error::SplineSelfIntersecting {
+                    detail: format!("cusp near parameter {u:.4}"),
+                });
+            }
+            prev = Some(d);
         }
         if let Some((i, j)) = find_self_intersection(&pts) {
             return Err(Error::SplineSelfIntersecting {

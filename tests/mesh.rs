@@ -715,3 +715,35 @@ fn finger_offset_survives_a_sharp_corner() {
         last = d;
     }
 }
+
+/// A crushed rock's outline has a few sharp corners; adaptive knots crowding one of them made
+/// the fit ring into a near-cusp (curvature −1.9e6 against a size of 0.6) that the crossing
+/// test missed, and the finger offset then failed. The fit now rejects such a curve and falls
+/// back to uniform knots.
+#[test]
+fn polyhedron_corners_fit_without_cusps() {
+    let rock = shapes::rock(1.0, 48, 2).unwrap();
+    let r = Matrix3::new(
+        0.16031125719274741,
+        -0.8965916528039303,
+        0.41282406535907945,
+        0.1761637506142374,
+        -0.38552996743822443,
+        -0.9057223510417564,
+        0.971219148177591,
+        0.21792212446054748,
+        0.0961421545618578,
+    );
+    let s = silhouette(&rock, &r).unwrap();
+    let contour = s.contour(&FitOptions::default()).unwrap();
+    let size = contour.size();
+    let worst = (0..40_000)
+        .map(|k| contour.curvature(k as f64 / 40_000.0))
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        worst * size > -100.0,
+        "curvature {worst} on a contour of size {size}"
+    );
+    let plan = plan_2d(&contour, &Gripper::new(3.0, 0.05, 0.05).unwrap()).unwrap();
+    assert!(plan.best().is_some());
+}

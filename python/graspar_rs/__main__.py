@@ -80,7 +80,7 @@ def demo(out: Path, plots: bool = True, region_map: bool = True) -> int:
         }
 
     print("The paper's simulation: cone-like mineral, two starting cameras, 9° steps (fixed) and the adaptive rule")
-    print(f"{'strategy':9s} {'start':>13s} {'views':>5s} {'moves':>5s} {'start δ':>9s} {'best δ':>9s} {'falls until stop':>16s}  reason")
+    print(f"{'strategy':9s} {'start':>13s} {'views':>5s} {'moves':>5s} {'start δ':>9s} {'best δ':>9s} {'monotone':>8s}  reason")
     for strategy, runs in sim.runs.items():
         for (polar, az), res in zip(START_CAMERAS, runs):
             best = res.best
@@ -88,7 +88,7 @@ def demo(out: Path, plots: bool = True, region_map: bool = True) -> int:
             k = best.index if best is not None else 0
             falls = bool(np.all(np.diff(d[: k + 1]) < 0))
             bd = f"{best.delta:9.3f}" if best is not None else f"{'none':>9s}"
-            print(f"{strategy:9s} {f'({polar:.0f}°, {az:.0f}°)':>13s} {len(res.views):5d} {res.moves:5d} {d[0]:9.3f} {bd} {str(falls):>16s}  {res.reason}")
+            print(f"{strategy:9s} {f'({polar:.0f}°, {az:.0f}°)':>13s} {len(res.views):5d} {res.moves:5d} {d[0]:9.3f} {bd} {str(falls):>8s}  {res.reason}")
     print(f"(δ in mm; {elapsed:.2f} s in all)")
 
     if plots:

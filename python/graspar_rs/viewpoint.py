@@ -70,6 +70,7 @@ REASONS = {
     "max_views": False,  # the view limit
     "no_grasp": False,  # no feasible grasp to start from, or the tracked bowl vanished with no feasible one left
     "solver": False,  # the programme failed (status 'infeasible' or 'numerical')
+    "view_failed": False,  # a view after the first could not be observed or planned (see LoopResult.error)
 }
 
 
@@ -378,6 +379,8 @@ class LoopResult:
     strategy: str
     #: number of camera moves made (one per ``rotate`` call)
     moves: int
+    #: for reason ``"view_failed"``: the error the failing view raised
+    error: Optional[str] = None
 
     @property
     def converged(self) -> bool:
@@ -400,6 +403,7 @@ class LoopResult:
             "reason": self.reason,
             "converged": self.converged,
             "moves": self.moves,
+            "error": self.error,
             "best_view": None if best is None else best.index,
             "best_delta": None if best is None else _num(best.delta),
             "views": [v.to_dict() for v in self.views],
@@ -573,10 +577,15 @@ class ViewpointLoop:
         views.append(first)
         if first.grasp is None:
             return LoopResult(views, "no_grasp", self.strategy, self._moves)
-        if self.strategy == "fixed":
-            reason = self._run_fixed(views)
-        else:
-            reason = self._run_adaptive(views)
+        try:
+            if self.strategy == "fixed":
+                reason = self._run_fixed(views)
+            else:
+                reason = self._run_adaptive(views)
+        except GraspError as e:
+            # a later view could not be observed or planned (a contour the fit rejects, a
+            # depth the contacts reject): stop there and say why; the views so far stand
+            return LoopResult(views, "view_failed", self.strategy, self._moves, error=f"{type(e).__name__}: {e}")
         return LoopResult(views, reason, self.strategy, self._moves)
 
     def _axis_for(self, view: View) -> Optional[np.ndarray]:
