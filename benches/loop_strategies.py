@@ -38,7 +38,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "loop_strategies.json"))
     args = ap.parse_args()
     rows = []
-    print(f"{'object':16s} {'start':>5s} {'fixed moves':>11s} {'adaptive moves':>14s} {'fixed δ':>9s} {'adaptive δ':>10s} {'fixed':>10s} {'adaptive':>10s}")
+    print(f"{'object':16s} {'start':>5s} {'fixed moves':>11s} {'adaptive moves':>14s} {'to match':>8s} {'fixed δ':>9s} {'adaptive δ':>10s} {'fixed':>10s} {'adaptive':>10s}")
     for name, mesh, gripper in objects():
         for k, r0 in enumerate(starts(args.starts)):
             out = {}
@@ -53,20 +53,29 @@ def main():
                     "final_delta": float(res.views[-1].delta),
                     "monotone": bool(np.all(np.diff(res.deltas[: (best.index + 1) if best else 1]) < 0)) if best else None,
                 }
+            # moves the adaptive rule needed to get as low as the fixed schedule ended
+            fb = out["fixed"]["best_delta"]
+            res_a = ViewpointLoop(MeshViewSource(mesh), gripper, strategy="adaptive").run(r0)
+            match = next((v.index for v in res_a.views if v.feasible and fb is not None and v.delta <= fb * (1 + 1e-9)), None)
+            out["adaptive"]["moves_to_match_fixed"] = match
             rows.append({"object": name, "start": k, **out})
             f, a = out["fixed"], out["adaptive"]
             fd = f"{f['best_delta']:.5f}" if f["best_delta"] else "-"
             ad = f"{a['best_delta']:.5f}" if a["best_delta"] else "-"
-            print(f"{name:16s} {k:5d} {f['moves']:11d} {a['moves']:14d} {fd:>9s} {ad:>10s} {f['reason']:>10s} {a['reason']:>10s}")
+            mm = "-" if a["moves_to_match_fixed"] is None else str(a["moves_to_match_fixed"])
+            print(f"{name:16s} {k:5d} {f['moves']:11d} {a['moves']:14d} {mm:>8s} {fd:>9s} {ad:>10s} {f['reason']:>10s} {a['reason']:>10s}")
     both = [r for r in rows if r["fixed"]["best_delta"] and r["adaptive"]["best_delta"]]
     fewer = sum(r["adaptive"]["moves"] < r["fixed"]["moves"] for r in both)
     lower = sum(r["adaptive"]["best_delta"] <= r["fixed"]["best_delta"] * (1 + 1e-9) for r in both)
     ratio = statistics.median(r["adaptive"]["moves"] / max(r["fixed"]["moves"], 1) for r in both)
+    matched = [r for r in both if r["adaptive"]["moves_to_match_fixed"] is not None]
+    faster = sum(r["adaptive"]["moves_to_match_fixed"] <= r["fixed"]["moves"] for r in matched)
     print(f"\nadaptive used fewer moves in {fewer}/{len(both)} runs (median ratio {ratio:.2f}), "
-          f"ended at a δ no higher than fixed in {lower}/{len(both)}")
+          f"ended at a δ no higher than fixed in {lower}/{len(both)}; it got as low as the fixed end "
+          f"in {len(matched)}/{len(both)} runs, within the fixed schedule's number of moves in {faster}")
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(args.out, "w") as fh:
-        json.dump({"rows": rows, "fewer_moves": fewer, "lower_or_equal_delta": lower, "runs": len(both), "median_move_ratio": ratio}, fh, indent=2)
+        json.dump({"rows": rows, "fewer_moves": fewer, "lower_or_equal_delta": lower, "runs": len(both), "median_move_ratio": ratio, "matched": len(matched), "matched_within_fixed_moves": faster}, fh, indent=2)
 
 
 if __name__ == "__main__":
