@@ -5,6 +5,7 @@ use crate::contour::Contour;
 use crate::error::Result;
 use crate::grasp2d::{plan_2d_with, Plan2D, PlanOptions};
 use crate::gripper::Gripper;
+use crate::vision::{plan_image, plan_mask, ImageView, Pixel, Segmentation, VisionOptions};
 use rayon::prelude::*;
 use std::borrow::Borrow;
 
@@ -32,8 +33,16 @@ pub fn plan_2d_batch_with_threads<C: Borrow<Contour> + Sync>(
     options: &PlanOptions,
     threads: usize,
 ) -> Result<Vec<Result<Plan2D>>> {
+    in_pool(threads, || plan_2d_batch(contours, gripper, options))
+}
+
+/// Runs `f` on a pool of `threads` threads, or on rayon's global pool (all cores) for 0.
+///
+/// # Errors
+/// [`crate::Error::Parameter`] if the thread pool cannot be built.
+pub fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> Result<R> {
     if threads == 0 {
-        return Ok(plan_2d_batch(contours, gripper, options));
+        return Ok(f());
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -42,7 +51,49 @@ pub fn plan_2d_batch_with_threads<C: Borrow<Contour> + Sync>(
             name: "threads".into(),
             reason: e.to_string(),
         })?;
-    Ok(pool.install(|| plan_2d_batch(contours, gripper, options)))
+    Ok(pool.install(f))
+}
+
+/// The largest object of every grey image, fitted and planned (as
+/// [`crate::vision::plan_image`]), in parallel on `threads` threads (0: all cores); element
+/// `i` is exactly what the serial call returns for `images[i]`.
+///
+/// # Errors
+/// [`crate::Error::Parameter`] if the thread pool cannot be built; each image's own failure is
+/// in its slot.
+pub fn plan_image_batch<T: Pixel>(
+    images: &[ImageView<'_, T>],
+    segmentation: &Segmentation,
+    options: &VisionOptions,
+    gripper: &Gripper,
+    plan_options: &PlanOptions,
+    threads: usize,
+) -> Result<Vec<Result<(Contour, Plan2D)>>> {
+    in_pool(threads, || {
+        images
+            .par_iter()
+            .map(|im| plan_image(im, segmentation, options, gripper, plan_options))
+            .collect()
+    })
+}
+
+/// [`plan_image_batch`] for binary masks (as [`crate::vision::plan_mask`]).
+///
+/// # Errors
+/// As [`plan_image_batch`].
+pub fn plan_mask_batch<T: Pixel>(
+    masks: &[ImageView<'_, T>],
+    options: &VisionOptions,
+    gripper: &Gripper,
+    plan_options: &PlanOptions,
+    threads: usize,
+) -> Result<Vec<Result<(Contour, Plan2D)>>> {
+    in_pool(threads, || {
+        masks
+            .par_iter()
+            .map(|m| plan_mask(m, options, gripper, plan_options))
+            .collect()
+    })
 }
 
 #[cfg(test)]

@@ -48,7 +48,7 @@ pub mod vision;
 #[cfg(feature = "python")]
 mod python;
 
-pub use batch::{plan_2d_batch, plan_2d_batch_with_threads};
+pub use batch::{plan_2d_batch, plan_2d_batch_with_threads, plan_image_batch, plan_mask_batch};
 pub use contour::Contour;
 pub use error::{Error, ErrorCategory, Result};
 pub use grasp2d::{

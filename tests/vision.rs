@@ -609,3 +609,69 @@ fn camera_frame_scales_the_pixel_contour() {
     let a = shape.area() * depth * depth / (900.0 * 860.0);
     assert!((metric.area() - a).abs() / a < 1e-3);
 }
+
+/// Many frames at once: each slot is exactly the serial answer (contour and plan), in input
+/// order, for 1 and 2 threads; a frame that fails keeps its error in its slot.
+#[test]
+fn image_batch_equals_serial_calls() {
+    use graspar_rs::{plan_image_batch, plan_mask_batch};
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let (h, w) = (260, 270);
+    let gripper = Gripper::new(200.0, 5.0, 0.0).unwrap();
+    let mut frames: Vec<Vec<u8>> = random_shapes(&mut rng, 5)
+        .iter()
+        .map(|s| {
+            to_u8(
+                &coverage(std::slice::from_ref(s), h, w),
+                20.0,
+                220.0,
+                3.0,
+                &mut rng,
+            )
+        })
+        .collect();
+    frames.push(vec![0; h * w]); // constant: an error in its slot
+    let views: Vec<ImageView<'_, u8>> = frames
+        .iter()
+        .map(|f| ImageView::new(f, h, w).unwrap())
+        .collect();
+    let seg = Segmentation::default();
+    let po = PlanOptions::default();
+    let serial: Vec<_> = views
+        .iter()
+        .map(|v| plan_image(v, &seg, &opts(), &gripper, &po))
+        .collect();
+    for threads in [1, 2] {
+        let batch = plan_image_batch(&views, &seg, &opts(), &gripper, &po, threads).unwrap();
+        assert_eq!(batch.len(), serial.len());
+        for (b, s) in batch.iter().zip(&serial) {
+            match (b, s) {
+                (Ok((bc, bp)), Ok((sc, sp))) => {
+                    assert_eq!(bc.control_points(), sc.control_points());
+                    assert_eq!(bp.grasps.len(), sp.grasps.len());
+                    for (x, y) in bp.grasps.iter().zip(&sp.grasps) {
+                        assert_eq!(x.delta.to_bits(), y.delta.to_bits());
+                        assert_eq!(x.theta.to_bits(), y.theta.to_bits());
+                    }
+                }
+                (Err(x), Err(y)) => assert_eq!(x.to_string(), y.to_string()),
+                _ => panic!("batch and serial disagree on success"),
+            }
+        }
+        assert!(batch[5].is_err());
+    }
+    // masks
+    let masks: Vec<Vec<bool>> = frames[..5]
+        .iter()
+        .map(|f| f.iter().map(|&v| v > 120).collect())
+        .collect();
+    let mviews: Vec<ImageView<'_, bool>> = masks
+        .iter()
+        .map(|m| ImageView::new(m, h, w).unwrap())
+        .collect();
+    let batch = plan_mask_batch(&mviews, &opts(), &gripper, &po, 2).unwrap();
+    for (b, v) in batch.iter().zip(&mviews) {
+        let (c, _) = graspar_rs::vision::plan_mask(v, &opts(), &gripper, &po).unwrap();
+        assert_eq!(b.as_ref().unwrap().0.control_points(), c.control_points());
+    }
+}

@@ -37,6 +37,7 @@ from ._core import (
     plan_2d,
     plan_2d_batch,
     plan_image,
+    plan_image_batch,
     translational_escape,
 )
 from ._core import (
@@ -86,6 +87,7 @@ __all__ = [
     "plan_2d",
     "plan_2d_batch",
     "plan_image",
+    "plan_image_batch",
     "translational_escape",
     "RotationSettings",
     "RotationStep",

@@ -37,6 +37,7 @@ __all__ = [
     "plan_2d",
     "plan_2d_batch",
     "plan_image",
+    "plan_image_batch",
     "shape_cuboid",
     "shape_ellipsoid",
     "shape_icosphere",
@@ -287,6 +288,23 @@ def plan_image(
     max_points: int = 500,
     min_depth: float = 1e-6,
 ) -> Tuple[Contour, Plan2D]: ...
+def plan_image_batch(
+    images: Sequence[_ArrayLike],
+    gripper: Gripper,
+    *,
+    threshold: Optional[float] = None,
+    bright_object: Optional[bool] = None,
+    pixel_size: Optional[_PixelSize] = None,
+    origin: Optional[Tuple[float, float]] = None,
+    smoothing: Optional[float] = None,
+    control_points: Optional[int] = None,
+    min_area: int = 20,
+    allow_border: bool = False,
+    max_points: int = 500,
+    min_depth: float = 1e-6,
+    threads: int = 0,
+    errors: str = "raise",
+) -> List[Union[Tuple[Contour, Plan2D], GraspError]]: ...
 def grey_levels(
     image: _ArrayLike, *, threshold: Optional[float] = None, bright_object: Optional[bool] = None
 ) -> Tuple[float, bool, float, float]: ...

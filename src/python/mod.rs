@@ -31,6 +31,7 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(vision::objects_from_mask_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::objects_from_image_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::plan_image_py, m)?)?;
+    m.add_function(wrap_pyfunction!(vision::plan_image_batch_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::grey_levels_py, m)?)?;
     m.add_class::<rotation::PyRotationSettings>()?;
     m.add_class::<rotation::PyRotationStep>()?;

@@ -400,6 +400,141 @@ pub fn plan_image_py(
     Ok((PyContour { inner: contour }, PyPlan2D::new(py, plan)?))
 }
 
+/// A borrowed view of one image of a batch, by dtype (masks apart: they are planned as masks).
+enum AnyView<'a> {
+    Mask(ImageView<'a, u8>),
+    U8(ImageView<'a, u8>),
+    U16(ImageView<'a, u16>),
+    U32(ImageView<'a, u32>),
+    U64(ImageView<'a, u64>),
+    I8(ImageView<'a, i8>),
+    I16(ImageView<'a, i16>),
+    I32(ImageView<'a, i32>),
+    I64(ImageView<'a, i64>),
+    F32(ImageView<'a, f32>),
+    F64(ImageView<'a, f64>),
+}
+
+fn any_view<'a>(px: &'a Pixels<'_>) -> PyResult<AnyView<'a>> {
+    macro_rules! go {
+        ($a:expr, $variant:ident) => {{
+            let shape = $a.shape().to_vec();
+            let data = $a
+                .as_slice()
+                .map_err(|e| input_error(format!("array: {e}")))?;
+            AnyView::$variant(ImageView::new(data, shape[0], shape[1]).map_err(to_pyerr)?)
+        }};
+    }
+    Ok(match px {
+        Pixels::Bool(a) => go!(a, Mask),
+        Pixels::U8(a) => go!(a, U8),
+        Pixels::U16(a) => go!(a, U16),
+        Pixels::U32(a) => go!(a, U32),
+        Pixels::U64(a) => go!(a, U64),
+        Pixels::I8(a) => go!(a, I8),
+        Pixels::I16(a) => go!(a, I16),
+        Pixels::I32(a) => go!(a, I32),
+        Pixels::I64(a) => go!(a, I64),
+        Pixels::F32(a) => go!(a, F32),
+        Pixels::F64(a) => go!(a, F64),
+    })
+}
+
+/// `plan_image` on many images (grey images of any supported dtype, or bool masks, mixed) on
+/// all cores with the GIL released; results in input order, equal to serial calls.
+/// `errors="raise"` raises the first failure (naming its index); `errors="return"` puts the
+/// exception object in that slot instead.
+#[pyfunction]
+#[pyo3(name = "plan_image_batch", signature = (images, gripper, *, threshold=None, bright_object=None, pixel_size=None, origin=None, smoothing=None, control_points=None, min_area=20, allow_border=false, max_points=500, min_depth=1e-6, threads=0, errors="raise"))]
+#[allow(clippy::too_many_arguments)]
+pub fn plan_image_batch_py(
+    py: Python<'_>,
+    images: Vec<Bound<'_, PyAny>>,
+    gripper: &PyGripper,
+    threshold: Option<f64>,
+    bright_object: Option<bool>,
+    pixel_size: Option<PixelSize>,
+    origin: Option<(f64, f64)>,
+    smoothing: Option<f64>,
+    control_points: Option<i64>,
+    min_area: i64,
+    allow_border: bool,
+    max_points: i64,
+    min_depth: f64,
+    threads: usize,
+    errors: &str,
+) -> PyResult<Vec<Py<PyAny>>> {
+    if errors != "raise" && errors != "return" {
+        return Err(input_error(format!(
+            "errors: must be 'raise' or 'return', got {errors:?}"
+        )));
+    }
+    let opts = VisionArgs {
+        pixel_size,
+        origin,
+        smoothing,
+        control_points,
+        min_area,
+        allow_border,
+        max_points,
+    }
+    .options()?;
+    let seg = segmentation(threshold, bright_object);
+    let plan_opts = PlanOptions {
+        min_depth,
+        ..PlanOptions::default()
+    };
+    let g = &gripper.inner;
+    // read every array first (with the GIL), then plan them all without it
+    let mut px = Vec::with_capacity(images.len());
+    for (i, im) in images.iter().enumerate() {
+        px.push(pixels(im, &format!("images[{i}]"))?);
+    }
+    let views = px.iter().map(any_view).collect::<PyResult<Vec<_>>>()?;
+    let results = detach(py, || {
+        crate::batch::in_pool(threads, || {
+            use rayon::prelude::*;
+            views
+                .par_iter()
+                .map(|v| match v {
+                    AnyView::Mask(v) => plan_mask(v, &opts, g, &plan_opts),
+                    AnyView::U8(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::U16(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::U32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::U64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::I8(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::I16(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::I32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::I64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::F32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                    AnyView::F64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
+                })
+                .collect::<Vec<_>>()
+        })
+    })?;
+    let mut out = Vec::with_capacity(results.len());
+    for (i, r) in results.into_iter().enumerate() {
+        match r {
+            Ok((contour, plan)) => {
+                let pair = (
+                    Py::new(py, PyContour { inner: contour })?,
+                    Py::new(py, PyPlan2D::new(py, plan)?)?,
+                );
+                out.push(pair.into_pyobject(py)?.into_any().unbind());
+            }
+            Err(e) => {
+                let err = to_pyerr(e);
+                if errors == "raise" {
+                    let msg = format!("image {i}: {}", err.value(py));
+                    return Err(PyErr::from_type(err.get_type(py), msg));
+                }
+                out.push(err.into_value(py).into_any());
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// (threshold, bright_object, background, foreground) chosen for a grey image.
 #[pyfunction]
 #[pyo3(name = "grey_levels", signature = (image, *, threshold=None, bright_object=None))]
