@@ -307,44 +307,62 @@ def _prune(ext, tol, cyclic):
     return ext
 
 
-def _refine(curve, items, iterations=30):
-    """Root of dδ/ds between two vertices of a branch, for all extrema at once: the branch is
-    parametrised by the coordinate j that changes most, and the root of the slope in x_j is
-    found by regula falsi (Illinois variant). items: list of (xa, xb) vertices around it."""
+def solve_chord(curve, x, origin, u, tau, iterations=4):
+    """Newton on G(x) = 0 with (x − origin)·u = tau (a plane across the branch), vectorised."""
+    x = x.copy()
+    for _ in range(iterations):
+        g, cols, _, _ = evaluate(curve, x)
+        a = np.concatenate([np.transpose(cols, (0, 2, 1)), u[:, None, :]], axis=1)  # (m, 3, 3)
+        r = np.concatenate([g, (np.einsum("ij,ij->i", x - origin, u) - tau)[:, None]], axis=1)
+        x -= np.linalg.solve(a, r[..., None])[..., 0]
+    return x, evaluate(curve, x)
+
+
+def slope_along(ev, u):
+    """dδ/ds (times √3) along the manifold, the tangent oriented along u."""
+    _, cols, p, d = ev
+    t = tangent(cols)
+    t *= np.sign(np.einsum("ij,ij->i", t, u))[:, None]
+    w = p[:, 1] - p[:, 0]
+    dw = d[:, 1] * t[:, 1:2] - d[:, 0] * t[:, 0:1]
+    return np.einsum("ij,ij->i", w, dw) / np.linalg.norm(w, axis=1)
+
+
+def _refine(curve, items, iterations=40):
+    """Root of dδ/ds between two vertices of a branch, for all extrema at once. The branch is
+    parametrised by the distance τ along the chord between the two vertices (planes normal to
+    the chord cut a sharply turning branch once, where a coordinate would fold), and the root
+    of the slope in τ is found by regula falsi (Illinois variant). items: list of (xa, xb)."""
     if not items:
         return np.zeros((0, 3)), np.zeros(0)
     xa = np.array([it[0] for it in items])
     xb = np.array([it[1] for it in items])
-    rows = np.arange(len(items))
-    j = np.argmax(np.abs(xb - xa), axis=1)
-    direction = np.sign(xb[rows, j] - xa[rows, j])
-    xa, ev = solve_fixed(curve, xa, j)
-    fa = slope(ev, j, direction)
-    xb, ev = solve_fixed(curve, xb, j)
-    fb = slope(ev, j, direction)
-    ta, tb = xa[rows, j].copy(), xb[rows, j].copy()
-    a0, b0 = xa.copy(), xb.copy()
+    chord = xb - xa
+    length = np.linalg.norm(chord, axis=1)
+    u = chord / length[:, None]
+    fa = slope_along(evaluate(curve, xa), u)
+    fb = slope_along(evaluate(curve, xb), u)
+    ta, tb = np.zeros(len(items)), length.copy()
     side = np.zeros(len(items))
+    x = xb
     for _ in range(iterations):
         denom = fb - fa
         ok = (denom != 0) & (np.sign(fa) != np.sign(fb))
         tc = np.where(ok, tb - fb * (tb - ta) / np.where(denom == 0, 1.0, denom), 0.5 * (ta + tb))
-        frac = (tc - a0[rows, j]) / (b0[rows, j] - a0[rows, j])
-        guess = a0 + frac[:, None] * (b0 - a0)
-        guess[rows, j] = tc
-        xc, ev = solve_fixed(curve, guess, j, iterations=3)
-        fc = slope(ev, j, direction)
+        guess = xa + (tc / length)[:, None] * chord
+        xc, ev = solve_chord(curve, guess, xa, u, tc)
+        fc = slope_along(ev, u)
         same = np.sign(fc) == np.sign(fb)
-        # Illinois: halve the retained end's value when the same end is kept twice
+        # Illinois: halve the value kept at the retained end when it is retained again
         fa = np.where(same, np.where(side == 1, fa / 2, fa), fb)
         ta = np.where(same, ta, tb)
         side = np.where(same, 1, 0)
-        tb, fb = tc, fc
-        xb = xc
-        if np.all(np.abs(tb - ta) < 1e-15):
+        moved = np.abs(tc - tb)
+        tb, fb, x = tc, fc, xc
+        if np.all((moved < 1e-15 * length + 1e-17) | (fc == 0)):
             break
-    x, ev = solve_fixed(curve, xb, j, iterations=2)
-    return x, delta_theta(ev[2])[0]
+    _, _, p, _ = evaluate(curve, x)
+    return x, delta_theta(p)[0]
 
 
 def largest_gap(normals):
@@ -387,7 +405,7 @@ def _unwrap_near(a, ref):
     return ref + np.angle(np.exp(1j * (a - ref)))
 
 
-def plan_reference(points, open_radius=np.inf, closed_radius=0.0, min_depth=1e-6, grid=256, dense=4096):
+def plan_reference(points, open_radius=np.inf, closed_radius=0.0, min_depth=1e-6, grid=512, dense=4096):
     """Every bowl of the closed curve through `points` (finger radius 0), ranked like graspar_rs.
 
     `open_radius`, `closed_radius`: the gripper's limits R_o, R_c on δ. `min_depth`: bowls
@@ -435,7 +453,7 @@ def plan_reference(points, open_radius=np.inf, closed_radius=0.0, min_depth=1e-6
             ie, il, ir = e["i"], left["i"], right["i"]
             if ie < il:
                 ie += k
-            if ir < il:
+            if ir <= il:  # a loop with one maximum: the basin goes all the way round
                 ir += k
             base = theta_at(ie) - theta[e["i"]]
             arc = [theta_at(j) - base for j in range(il, ir + 1)]
@@ -475,7 +493,7 @@ def plan_reference(points, open_radius=np.inf, closed_radius=0.0, min_depth=1e-6
             dup = None
             for h_i, h in enumerate(grasps):
                 for sft in range(3):
-                    if np.all(np.linalg.norm(h.contacts - np.roll(g.contacts, sft, axis=0), axis=1) < 1e-7 * curve.size):
+                    if np.all(np.linalg.norm(h.contacts - np.roll(g.contacts, sft, axis=0), axis=1) < 1e-6 * curve.size):
                         dup = h_i
             if dup is None:
                 grasps.append(g)
