@@ -5,9 +5,10 @@ optima agree, and writes the figures as JSON.
 
     python benches/compare_rotation.py [--cases 200] [--rounds 5] [--out rotation.json]
 
-Needs the `bench` extra (cvxpy, clarabel). All timings are wall-clock medians over rounds
-measured in this process, so the ratios hold on a loaded machine even when the absolute
-times do not.
+Needs the `bench` extra (cvxpy, clarabel). All timings are medians over rounds measured in
+this process (CPU time per solve, wall time beside it), so the ratios hold on a loaded
+machine even when the absolute times do not. `rows(quick)` gives the same figures as rows
+of the table of benches/compare.py.
 """
 
 import argparse
@@ -20,6 +21,12 @@ import time
 import numpy as np
 
 import graspar_rs as gr
+
+try:
+    from benchutil import row as table_row
+except ImportError:  # run from another directory
+    sys.path.insert(0, __import__("os").path.dirname(__file__))
+    from benchutil import row as table_row
 
 FINGERS = np.array([np.pi, np.pi / 3, -np.pi / 3])
 
@@ -48,26 +55,24 @@ def rows(c):
 
 
 def time_per_call(fn, items, rounds):
-    per = []
+    """Median over rounds of the CPU and wall time per call, each round one call per item."""
+    cpu, wall = [], []
     for _ in range(rounds):
-        t = time.perf_counter()
+        c, t = time.process_time(), time.perf_counter()
         for it in items:
             fn(it)
-        per.append((time.perf_counter() - t) / len(items))
-    return statistics.median(per)
+        cpu.append((time.process_time() - c) / len(items))
+        wall.append((time.perf_counter() - t) / len(items))
+    return {"cpu_s": statistics.median(cpu), "wall_s": statistics.median(wall)}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--cases", type=int, default=200)
-    ap.add_argument("--rounds", type=int, default=5)
-    ap.add_argument("--out", default="compare_rotation.json")
-    args = ap.parse_args()
-
+def run(cases=200, rounds=5):
+    """Every figure of the comparison: a dict of results and the largest disagreement of the
+    optimal rates."""
     import cvxpy as cp
 
     rng = np.random.default_rng(0)
-    contacts = random_contacts(rng, args.cases)
+    contacts = random_contacts(rng, cases)
     data = [rows(c) for c in contacts]
 
     ours = {id(c): gr.rotation_step(c).rate for c in contacts}
@@ -105,27 +110,28 @@ def main():
         worst = max(worst, abs(max(w, 0.0) - ours[id(c)]))
 
     results = {
-        "cases": args.cases,
-        "rounds": args.rounds,
+        "cases": cases,
+        "rounds": rounds,
         "python": sys.version.split()[0],
         "machine": platform.machine(),
         "cvxpy": cp.__version__,
         "max_rate_difference": worst,
     }
-    t_ours = time_per_call(gr.rotation_step, contacts, args.rounds)
-    t_grad = time_per_call(gr.delta_gradient, contacts, args.rounds)
-    t_build = time_per_call(cvxpy_build_and_solve, data, max(1, args.rounds // 2))
-    t_param = time_per_call(cvxpy_parametric, data, args.rounds)
+    t_ours = time_per_call(gr.rotation_step, contacts, rounds)
+    t_grad = time_per_call(gr.delta_gradient, contacts, rounds)
+    t_build = time_per_call(cvxpy_build_and_solve, data, max(1, rounds // 2))
+    t_param = time_per_call(cvxpy_parametric, data, rounds)
     results.update(
         {
-            "graspar_rs.rotation_step_us": t_ours * 1e6,
-            "graspar_rs.delta_gradient_us": t_grad * 1e6,
-            "cvxpy_build_and_solve_us": t_build * 1e6,
-            "cvxpy_parametric_us": t_param * 1e6,
-            "ratio_cvxpy_build_over_ours": t_build / t_ours,
-            "ratio_cvxpy_parametric_over_ours": t_param / t_ours,
+            "graspar_rs.rotation_step_us": t_ours["cpu_s"] * 1e6,
+            "graspar_rs.delta_gradient_us": t_grad["cpu_s"] * 1e6,
+            "cvxpy_build_and_solve_us": t_build["cpu_s"] * 1e6,
+            "cvxpy_parametric_us": t_param["cpu_s"] * 1e6,
+            "ratio_cvxpy_build_over_ours": t_build["cpu_s"] / t_ours["cpu_s"],
+            "ratio_cvxpy_parametric_over_ours": t_param["cpu_s"] / t_ours["cpu_s"],
         }
     )
+    timings = {"ours": t_ours, "gradient": t_grad, "cvxpy_build": t_build, "cvxpy_parametric": t_param}
 
     try:
         import clarabel
@@ -150,14 +156,40 @@ def main():
 
         for c, d in zip(contacts, data):
             worst = max(worst, abs(max(clarabel_direct(d), 0.0) - ours[id(c)]))
-        t_cl = time_per_call(clarabel_direct, data, args.rounds)
+        t_cl = time_per_call(clarabel_direct, data, rounds)
+        timings["clarabel_python"] = t_cl
         results.update(
             {
-                "clarabel_python_us": t_cl * 1e6,
-                "ratio_clarabel_python_over_ours": t_cl / t_ours,
+                "clarabel_python_us": t_cl["cpu_s"] * 1e6,
+                "ratio_clarabel_python_over_ours": t_cl["cpu_s"] / t_ours["cpu_s"],
                 "max_rate_difference": worst,
             }
         )
+    return results, worst, timings
+
+
+def rows(quick=False):
+    """The comparison as rows of the table of benches/compare.py."""
+    cases, rounds = (40, 3) if quick else (200, 5)
+    results, worst, t = run(cases, rounds)
+    case = f"{cases} random grasps"
+    metric = "max |s* - s* of graspar_rs| over the cases and peers"
+    out = [
+        table_row("rotation_step", case, "cvxpy + clarabel, built per call", t["ours"], t["cvxpy_build"], metric, "reference", worst),
+        table_row("rotation_step", case, "cvxpy + clarabel, compiled once (DPP)", t["ours"], t["cvxpy_parametric"], metric, "reference", worst),
+    ]
+    if "clarabel_python" in t:
+        out.append(table_row("rotation_step", case, "clarabel Python API, same 6-var SOCP", t["ours"], t["clarabel_python"], metric, "reference", worst))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cases", type=int, default=200)
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--out", default="compare_rotation.json")
+    args = ap.parse_args()
+    results, worst, _ = run(args.cases, args.rounds)
 
     for k, v in results.items():
         print(f"{k:40s} {v:.4g}" if isinstance(v, float) else f"{k:40s} {v}")

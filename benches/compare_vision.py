@@ -11,7 +11,9 @@ its contour compared with the true curve (RMS distance in pixels, measured with 
 - skimage.measure.find_contours on the mask at 0.5 and on the grey image at the mid level
   (linear interpolation, no fit), the longest contour.
 
-Prints the ratios (other method time / graspar_rs time) and writes JSON.
+Prints the ratios (other method time / graspar_rs time) and writes JSON. Times are medians
+over repeats of the CPU time per call, in this process. `rows(quick)` gives the same figures
+as rows of the table of benches/compare.py.
 
     python benches/compare_vision.py [--sizes 256 512 1024 2048] [--out out/compare_vision.json]
 """
@@ -28,6 +30,14 @@ import shapely
 from shapely.geometry import LinearRing
 
 import graspar_rs as gr
+
+try:
+    from benchutil import measure, row as table_row
+except ImportError:  # run from another directory
+    import sys
+
+    sys.path.insert(0, os.path.dirname(__file__))
+    from benchutil import measure, row as table_row
 
 try:
     import cv2
@@ -79,13 +89,10 @@ def render(inside, n: int, ss: int = 8) -> np.ndarray:
 
 
 def best_time(f, repeats: int) -> tuple[float, object]:
-    out = None
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+    """Median CPU time per call over `repeats` rounds (see benchutil.measure), and the result."""
+    t, out = measure(f, repeats=repeats, min_time=0.005)
+    best_time.last = t
+    return t["cpu_s"], out
 
 
 def rms(points_xy: np.ndarray, curve: np.ndarray) -> float:
@@ -93,24 +100,20 @@ def rms(points_xy: np.ndarray, curve: np.ndarray) -> float:
     return float(np.sqrt(np.mean(d**2)))
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[256, 512, 1024, 2048])
-    ap.add_argument("--repeats", type=int, default=15)
-    ap.add_argument("--out", default="out/compare_vision.json")
-    args = ap.parse_args()
+def run(sizes=(256, 512, 1024, 2048), repeats=15, verbose=True):
+    """Every figure of the comparison, one dict per image."""
     results = []
-    for n in args.sizes:
+    for n in sizes:
         for kind in ("ellipse", "blob"):
             inside, curve = shape(n, kind)
             cov = render(inside, n, ss=8 if n <= 1024 else 4)
             mask = cov >= 0.5
             grey = np.round(30 + 180 * cov).astype(np.uint8)
             row = {"size": n, "shape": kind}
-            t, c = best_time(lambda: gr.Contour.from_mask(mask), args.repeats)
-            row["graspar_mask"] = {"time_s": t, "rms_px": rms(c.sample(4000), curve)}
-            t, c = best_time(lambda: gr.Contour.from_image(grey), args.repeats)
-            row["graspar_grey"] = {"time_s": t, "rms_px": rms(c.sample(4000), curve)}
+            t, c = best_time(lambda: gr.Contour.from_mask(mask), repeats)
+            row["graspar_mask"] = {"time_s": t, "wall_s": best_time.last["wall_s"], "rms_px": rms(c.sample(4000), curve)}
+            t, c = best_time(lambda: gr.Contour.from_image(grey), repeats)
+            row["graspar_grey"] = {"time_s": t, "wall_s": best_time.last["wall_s"], "rms_px": rms(c.sample(4000), curve)}
             if cv2 is not None:
                 m8 = mask.astype(np.uint8)
 
@@ -118,21 +121,22 @@ def main() -> None:
                     cs, _ = cv2.findContours(m8, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
                     return max(cs, key=cv2.contourArea)
 
-                t, c = best_time(cv, args.repeats)
-                row["opencv_mask"] = {"time_s": t, "rms_px": rms(c[:, 0, :].astype(float), curve)}
+                t, c = best_time(cv, repeats)
+                row["opencv_mask"] = {"time_s": t, "wall_s": best_time.last["wall_s"], "rms_px": rms(c[:, 0, :].astype(float), curve)}
             if measure is not None:
 
                 def sk(img, level):
                     cs = measure.find_contours(img, level)
                     return max(cs, key=len)
 
-                t, c = best_time(lambda: sk(mask.astype(np.float64), 0.5), max(3, args.repeats // 3))
-                row["skimage_mask"] = {"time_s": t, "rms_px": rms(c[:, ::-1], curve)}
-                t, c = best_time(lambda: sk(grey, 120.0), max(3, args.repeats // 3))
-                row["skimage_grey"] = {"time_s": t, "rms_px": rms(c[:, ::-1], curve)}
+                t, c = best_time(lambda: sk(mask.astype(np.float64), 0.5), max(3, repeats // 3))
+                row["skimage_mask"] = {"time_s": t, "wall_s": best_time.last["wall_s"], "rms_px": rms(c[:, ::-1], curve)}
+                t, c = best_time(lambda: sk(grey, 120.0), max(3, repeats // 3))
+                row["skimage_grey"] = {"time_s": t, "wall_s": best_time.last["wall_s"], "rms_px": rms(c[:, ::-1], curve)}
             base_m = row["graspar_mask"]["time_s"]
             base_g = row["graspar_grey"]["time_s"]
-            print(f"{n:5d} {kind:8s}", end="")
+            if verbose:
+                print(f"{n:5d} {kind:8s}", end="")
             for key, base in (
                 ("graspar_mask", base_m),
                 ("graspar_grey", base_g),
@@ -143,12 +147,48 @@ def main() -> None:
                 if key in row:
                     r = row[key]
                     r["time_ratio_vs_graspar"] = r["time_s"] / base
-                    print(
-                        f"  {key} {1e3 * r['time_s']:7.2f} ms (x{r['time_ratio_vs_graspar']:.2f}) rms {r['rms_px']:.4f}",
-                        end="",
-                    )
-            print()
+                    if verbose:
+                        print(
+                            f"  {key} {1e3 * r['time_s']:7.2f} ms (x{r['time_ratio_vs_graspar']:.2f}) rms {r['rms_px']:.4f}",
+                            end="",
+                        )
+            if verbose:
+                print()
             results.append(row)
+    return results
+
+
+def rows(quick=False):
+    """The comparison as rows of the table of benches/compare.py (ratios against the graspar_rs
+    call on the same input kind: from_mask for masks, from_image for grey images)."""
+    sizes, repeats = ((256, 1024), 5) if quick else ((256, 512, 1024, 2048), 15)
+    out = []
+    for r in run(sizes, repeats, verbose=False):
+        case = f"{r['shape']} {r['size']}x{r['size']}"
+        t = lambda k: {"cpu_s": r[k]["time_s"], "wall_s": r[k]["wall_s"]}
+        for key, base, peer in (
+            ("opencv_mask", "graspar_mask", "OpenCV findContours (mask; no fit)"),
+            ("skimage_mask", "graspar_mask", "skimage find_contours (mask)"),
+            ("skimage_grey", "graspar_grey", "skimage find_contours (grey)"),
+        ):
+            if key in r:
+                kind = "mask" if "mask" in key else "grey"
+                out.append(
+                    table_row(
+                        "contour_image", f"{case} {kind}", peer, t(base), t(key), "RMS px to true curve",
+                        r[base]["rms_px"], r[key]["rms_px"],
+                    )
+                )
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[256, 512, 1024, 2048])
+    ap.add_argument("--repeats", type=int, default=15)
+    ap.add_argument("--out", default="out/compare_vision.json")
+    args = ap.parse_args()
+    results = run(args.sizes, args.repeats)
     os.makedirs(os.path.dirname(args.out) or ".", exist_ok=True)
     with open(args.out, "w") as f:
         json.dump({"results": results, "note": "time ratios: method / graspar_rs on the same input kind (mask or grey)"}, f, indent=1)
