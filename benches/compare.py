@@ -127,6 +127,26 @@ def plan_rows(quick):
     return out
 
 
+def stage_rows(stage, quick):
+    if stage == "fit":
+        return fit_rows(quick)
+    if stage == "plan_2d":
+        return plan_rows(quick)
+    if stage == "silhouette":
+        import compare_silhouette
+
+        return compare_silhouette.rows(quick)
+    if stage == "vision":
+        import compare_vision
+
+        return compare_vision.rows(quick)
+    if stage == "rotation":
+        import compare_rotation
+
+        return compare_rotation.rows(quick)
+    raise ValueError(stage)
+
+
 def markdown(rows, info):
     lines = [
         f"Machine: {info['cpu']}, {info['nproc']} cores (`nproc`), load average "
@@ -165,24 +185,16 @@ def main():
     args = ap.parse_args()
     rows = []
     t0 = time.perf_counter()
+    failed = {}
     for stage in args.only:
         print(f"[{stage}]", flush=True)
-        if stage == "fit":
-            rows += fit_rows(args.quick)
-        elif stage == "plan_2d":
-            rows += plan_rows(args.quick)
-        elif stage == "silhouette":
-            import compare_silhouette
+        try:
+            rows += stage_rows(stage, args.quick)
+        except Exception as e:  # report and go on: the other stages still count
+            import traceback
 
-            rows += compare_silhouette.rows(args.quick)
-        elif stage == "vision":
-            import compare_vision
-
-            rows += compare_vision.rows(args.quick)
-        elif stage == "rotation":
-            import compare_rotation
-
-            rows += compare_rotation.rows(args.quick)
+            traceback.print_exc()
+            failed[stage] = f"{type(e).__name__}: {e}"
     info = machine()
     print()
     print_table(rows)
@@ -215,6 +227,7 @@ def main():
         "seconds": time.perf_counter() - t0,
         "rows": rows,
         "summary": summary,
+        "failed": failed,
     }
     with open(args.out, "w") as f:
         json.dump(doc, f, indent=1, default=float)

@@ -46,7 +46,7 @@ def random_contacts(rng, count):
     return out
 
 
-def rows(c):
+def contact_rows(c):
     """Z and Ẑ about the grasp centre at the contacts' mean depth (graspar_rs's default)."""
     o = np.r_[c.center, c.points[:, 2].mean()]
     z = np.c_[c.normals, np.cross(c.points - o, c.normals)]
@@ -73,7 +73,7 @@ def run(cases=200, rounds=5):
 
     rng = np.random.default_rng(0)
     contacts = random_contacts(rng, cases)
-    data = [rows(c) for c in contacts]
+    data = [contact_rows(c) for c in contacts]
 
     ours = {id(c): gr.rotation_step(c).rate for c in contacts}
 

@@ -32,12 +32,12 @@ from shapely.geometry import LinearRing
 import graspar_rs as gr
 
 try:
-    from benchutil import measure, row as table_row
+    from benchutil import measure as bench_measure, row as table_row
 except ImportError:  # run from another directory
     import sys
 
     sys.path.insert(0, os.path.dirname(__file__))
-    from benchutil import measure, row as table_row
+    from benchutil import measure as bench_measure, row as table_row
 
 try:
     import cv2
@@ -90,7 +90,7 @@ def render(inside, n: int, ss: int = 8) -> np.ndarray:
 
 def best_time(f, repeats: int) -> tuple[float, object]:
     """Median CPU time per call over `repeats` rounds (see benchutil.measure), and the result."""
-    t, out = measure(f, repeats=repeats, min_time=0.005)
+    t, out = bench_measure(f, repeats=repeats, min_time=0.005)
     best_time.last = t
     return t["cpu_s"], out
 
