@@ -4,8 +4,10 @@ table for the README).
 
 - fit: `Contour.from_points` against `scipy.interpolate.splprep(per=1)` least squares with
   the same number of coefficients (uniform knots, chord-length parameter), and the
-  interpolating splprep (s=0, one coefficient per point); accuracy = RMS distance of the
-  fitted curve to the true curve the points were sampled from; 64 to 4096 points.
+  interpolating splprep (s=0, one coefficient per point); also the plain fit
+  (`adaptive_knots=False, parameter_correction=0`: one least-squares solve on uniform knots,
+  as FITPACK does) against the same splprep; accuracy = RMS distance of the fitted curve to
+  the true curve the points were sampled from; 64 to 4096 points.
 - plan_2d: against the NumPy/SciPy reference planner (benches/reference_planner.py), given
   2048 samples of the same fitted contour; accuracy = number of bowls and the relative
   difference of the best δ.
@@ -95,8 +97,19 @@ def fit_rows(quick):
             acc_int = truth.rms(np.array(splev(u, tck0)).T)
             case = f"{name} n={n}"
             metric = "RMS dist. to true curve"
+            # the same single least-squares solve as FITPACK's: uniform knots, no parameter correction
+            plain_t, cp = measure(
+                lambda: gr.Contour.from_points(p, adaptive_knots=False, parameter_correction=0), repeats=5 if quick else 9
+            )
+            acc_plain = truth.rms(cp.sample(8000))
             out.append(row("fit", case, f"splprep(per=1, task=-1), {m} coefficients", ours_t, lsq_t, metric, acc_ours, acc_lsq, control_points=m))
             out.append(row("fit", case, f"splprep(per=1, s=0), {n} coefficients", ours_t, interp_t, metric, acc_ours, acc_int, control_points=m))
+            out.append(
+                row(
+                    "fit", f"{case}, plain fit", f"splprep(per=1, task=-1), {m} coefficients", plain_t, lsq_t, metric, acc_plain, acc_lsq,
+                    control_points=m, ours="from_points(adaptive_knots=False, parameter_correction=0)",
+                )
+            )
             print(f"  fit {case}: {ours_t['cpu_s'] * 1e3:.3f} ms, splprep lsq x{lsq_t['cpu_s'] / ours_t['cpu_s']:.2f}", flush=True)
     return out
 
