@@ -20,7 +20,10 @@ fn full(c: &mut Criterion) {
     let opts = RotationOptions::default();
     let grippers = [
         ("point_fingers", Gripper::unlimited()),
-        ("finger_radius_0.05", Gripper::new(10.0, 0.0, 0.05).expect("valid gripper")),
+        (
+            "finger_radius_0.05",
+            Gripper::new(10.0, 0.0, 0.05).expect("valid gripper"),
+        ),
     ];
     let vs = views(VIEWS);
     let mut g = c.benchmark_group("iteration");
@@ -37,7 +40,9 @@ fn full(c: &mut Criterion) {
             g.bench_function(BenchmarkId::new(*name, n), |b| {
                 b.iter(|| {
                     k = (k + 1) % vs.len();
-                    black_box(iterate(&mesh, &vs[k], gripper, &mut solver, &opts).expect("an iteration"))
+                    black_box(
+                        iterate(&mesh, &vs[k], gripper, &mut solver, &opts).expect("an iteration"),
+                    )
                 })
             });
         }
@@ -50,12 +55,18 @@ fn stages(c: &mut Criterion) {
     let vs = views(VIEWS);
     let gripper = Gripper::unlimited();
     let opts = RotationOptions::default();
-    let sil: Vec<_> = vs.iter().map(|r| silhouette(&mesh, r).expect("a silhouette")).collect();
+    let sil: Vec<_> = vs
+        .iter()
+        .map(|r| silhouette(&mesh, r).expect("a silhouette"))
+        .collect();
     let contours: Vec<_> = sil
         .iter()
         .map(|s| s.contour(&FitOptions::default()).expect("a contour"))
         .collect();
-    let plans: Vec<_> = contours.iter().map(|c| plan_2d(c, &gripper).expect("a plan")).collect();
+    let plans: Vec<_> = contours
+        .iter()
+        .map(|c| plan_2d(c, &gripper).expect("a plan"))
+        .collect();
     let grasps: Vec<_> = plans
         .iter()
         .map(|p| p.best().or(p.grasps.first()).expect("a bowl").clone())
@@ -66,7 +77,11 @@ fn stages(c: &mut Criterion) {
         .map(|(g, s)| contacts_3d(g, s).expect("contacts"))
         .collect();
     let outline: usize = sil.iter().map(|s| s.outline().len()).sum::<usize>() / VIEWS;
-    let ctrl: usize = contours.iter().map(|c| c.num_control_points()).sum::<usize>() / VIEWS;
+    let ctrl: usize = contours
+        .iter()
+        .map(|c| c.num_control_points())
+        .sum::<usize>()
+        / VIEWS;
     eprintln!("20k-triangle lumpy mesh: {outline} outline vertices and {ctrl} control points per view on average");
     let mut g = c.benchmark_group("iteration_stages_20k");
     g.sample_size(30);

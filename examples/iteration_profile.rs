@@ -60,8 +60,21 @@ fn main() -> Result<(), graspar_rs::Error> {
         bowls as f64 / n as f64
     );
     let total: f64 = stage.iter().sum();
-    for (name, t) in ["silhouette", "fit", "plan_2d", "contacts_3d", "rotation_step"].iter().zip(stage) {
-        println!("  {name:14} {:8.3} ms mean  {:5.1} %", t / n as f64 * 1e3, 100.0 * t / total);
+    for (name, t) in [
+        "silhouette",
+        "fit",
+        "plan_2d",
+        "contacts_3d",
+        "rotation_step",
+    ]
+    .iter()
+    .zip(stage)
+    {
+        println!(
+            "  {name:14} {:8.3} ms mean  {:5.1} %",
+            t / n as f64 * 1e3,
+            100.0 * t / total
+        );
     }
     Ok(())
 }

@@ -39,7 +39,8 @@ unsafe impl GlobalAlloc for Counting {
         let p = unsafe { System.realloc(ptr, layout, new_size) };
         if !p.is_null() {
             if new_size >= layout.size() {
-                let now = IN_USE.fetch_add(new_size - layout.size(), Relaxed) + new_size - layout.size();
+                let now =
+                    IN_USE.fetch_add(new_size - layout.size(), Relaxed) + new_size - layout.size();
                 PEAK.fetch_max(now, Relaxed);
             } else {
                 IN_USE.fetch_sub(layout.size() - new_size, Relaxed);
@@ -75,7 +76,10 @@ fn lump(n: usize) -> Vec<[f64; 2]> {
 }
 
 fn main() -> Result<(), graspar_rs::Error> {
-    let n_views: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1000);
+    let n_views: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(1000);
 
     // 1. a 4096-point contour
     for n in [256usize, 1024, 4096] {
@@ -143,35 +147,75 @@ fn main() -> Result<(), graspar_rs::Error> {
     );
     println!(
         "  changes of the retained heap (view: bytes): {}",
-        changes.iter().map(|(k, d)| format!("{k}: {d:+}")).collect::<Vec<_>>().join(", ")
+        changes
+            .iter()
+            .map(|(k, d)| format!("{k}: {d:+}"))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     for (k, bytes) in retained {
         println!("  heap retained after {k:5} views: {bytes} bytes");
     }
 
     // 3. the same, stage by stage, to see which one holds on to memory
-    let sil: Vec<_> = vs.iter().map(|r| graspar_rs::silhouette(&mesh, r)).collect::<Result<_, _>>()?;
-    let contours: Vec<_> = sil.iter().map(|s| s.contour(&FitOptions::default())).collect::<Result<_, _>>()?;
-    let plans: Vec<_> = contours.iter().map(|c| plan_2d(c, &gripper)).collect::<Result<_, _>>()?;
+    let sil: Vec<_> = vs
+        .iter()
+        .map(|r| graspar_rs::silhouette(&mesh, r))
+        .collect::<Result<_, _>>()?;
+    let contours: Vec<_> = sil
+        .iter()
+        .map(|s| s.contour(&FitOptions::default()))
+        .collect::<Result<_, _>>()?;
+    let plans: Vec<_> = contours
+        .iter()
+        .map(|c| plan_2d(c, &gripper))
+        .collect::<Result<_, _>>()?;
     let contacts: Vec<_> = plans
         .iter()
         .zip(&sil)
-        .filter_map(|(p, s)| p.best().or(p.grasps.first()).map(|g| graspar_rs::contacts_3d(g, s)))
+        .filter_map(|(p, s)| {
+            p.best()
+                .or(p.grasps.first())
+                .map(|g| graspar_rs::contacts_3d(g, s))
+        })
         .collect::<Result<_, _>>()?;
     type Stage<'a> = Box<dyn FnMut(usize) + 'a>;
     let mut solver2 = RotationSolver::new();
     let stages: Vec<(&str, Stage)> = vec![
-        ("silhouette", Box::new(|k| drop(graspar_rs::silhouette(&mesh, &vs[k % 16])))),
-        ("fit", Box::new(|k| drop(sil[k % 16].contour(&FitOptions::default())))),
-        ("plan_2d", Box::new(|k| drop(plan_2d(&contours[k % 16], &gripper)))),
-        ("contacts_3d", Box::new(|k| {
-            let p = &plans[k % 16];
-            if let Some(g) = p.best().or(p.grasps.first()) {
-                drop(graspar_rs::contacts_3d(g, &sil[k % 16]))
-            }
-        })),
-        ("rotation_step (reused solver)", Box::new(|k| drop(solver2.solve(&contacts[k % contacts.len()], &opts)))),
-        ("rotation_step (fresh solver)", Box::new(|k| drop(graspar_rs::rotation_step(&contacts[k % contacts.len()], &opts)))),
+        (
+            "silhouette",
+            Box::new(|k| drop(graspar_rs::silhouette(&mesh, &vs[k % 16]))),
+        ),
+        (
+            "fit",
+            Box::new(|k| drop(sil[k % 16].contour(&FitOptions::default()))),
+        ),
+        (
+            "plan_2d",
+            Box::new(|k| drop(plan_2d(&contours[k % 16], &gripper))),
+        ),
+        (
+            "contacts_3d",
+            Box::new(|k| {
+                let p = &plans[k % 16];
+                if let Some(g) = p.best().or(p.grasps.first()) {
+                    drop(graspar_rs::contacts_3d(g, &sil[k % 16]))
+                }
+            }),
+        ),
+        (
+            "rotation_step (reused solver)",
+            Box::new(|k| drop(solver2.solve(&contacts[k % contacts.len()], &opts))),
+        ),
+        (
+            "rotation_step (fresh solver)",
+            Box::new(|k| {
+                drop(graspar_rs::rotation_step(
+                    &contacts[k % contacts.len()],
+                    &opts,
+                ))
+            }),
+        ),
     ];
     for (name, mut f) in stages {
         f(0);
@@ -188,12 +232,20 @@ fn main() -> Result<(), graspar_rs::Error> {
         }
         println!(
             "  {name:30} retained after {n_views} calls: {last:+} bytes; changes (call: bytes): {}",
-            changes.iter().take(12).map(|(k, d)| format!("{k}: {d:+}")).collect::<Vec<_>>().join(", ")
+            changes
+                .iter()
+                .take(12)
+                .map(|(k, d)| format!("{k}: {d:+}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     // the process as the kernel sees it (code, the mesh, the allocator's own overhead)
     if let Ok(status) = std::fs::read_to_string("/proc/self/status") {
-        for line in status.lines().filter(|l| l.starts_with("VmHWM") || l.starts_with("VmRSS")) {
+        for line in status
+            .lines()
+            .filter(|l| l.starts_with("VmHWM") || l.starts_with("VmRSS"))
+        {
             println!("  {line}");
         }
     }

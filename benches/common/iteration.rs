@@ -20,7 +20,10 @@ pub fn lumpy_mesh(frequency: usize) -> Mesh {
 /// 9° steps about a fixed axis (as the viewpoint loop moves the camera).
 pub fn views(count: usize) -> Vec<Matrix3<f64>> {
     let base = Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::new(0.3, -0.7, 0.5)), 0.9);
-    let step = Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::new(1.0, 0.4, 0.0)), 9f64.to_radians());
+    let step = Rotation3::from_axis_angle(
+        &Unit::new_normalize(Vector3::new(1.0, 0.4, 0.0)),
+        9f64.to_radians(),
+    );
     let mut r = base;
     (0..count)
         .map(|_| {
