@@ -24,7 +24,9 @@ NumPy user would take, without any graspar_rs code:
    ranked like graspar_rs (feasible within limits, feasible outside, traps; then wider basin,
    deeper bowl, smaller δ).
 
-Finger radius 0 only (the finger axes move on the contour itself).
+Finger radius 0 only (the finger axes move on the contour itself). The grid must resolve the
+smallest loop of the manifold: at 256² the small loops of the 7-pointed star (about 4 × 6
+cells) split in two and give extra bowls; 512² resolves every benchmark outline.
 """
 
 from __future__ import annotations
@@ -38,7 +40,6 @@ from scipy.spatial import cKDTree
 from skimage.measure import find_contours
 
 S60 = np.sqrt(3.0) / 2.0
-FINGERS = np.array([np.pi, np.pi / 3.0, -np.pi / 3.0])
 PERIOD = 2.0 * np.pi / 3.0
 
 
@@ -171,24 +172,6 @@ def project_to_manifold(curve, x, iterations=8):
     return x
 
 
-OTHERS = np.array([[1, 2], [0, 2], [0, 1]])
-
-
-def solve_fixed(curve, x, j, iterations=4):
-    """Newton on the two coordinates other than x[r, j[r]] (held fixed), vectorised over rows.
-    Returns x and the evaluation at it."""
-    x = x.copy()
-    rows = np.arange(len(x))
-    oth = OTHERS[j]
-    for _ in range(iterations):
-        g, cols, _, _ = evaluate(curve, x)
-        a = np.stack([cols[rows, oth[:, 0]], cols[rows, oth[:, 1]]], axis=2)  # (m, 2, 2)
-        step = np.linalg.solve(a, -g[..., None])[..., 0]
-        x[rows, oth[:, 0]] += step[:, 0]
-        x[rows, oth[:, 1]] += step[:, 1]
-    return x, evaluate(curve, x)
-
-
 def tangent(cols):
     rx, ry = cols[..., 0], cols[..., 1]
     t = np.cross(rx, ry)
@@ -203,22 +186,10 @@ def delta_theta(p):
     return delta, np.arctan2(w[:, 1], w[:, 0]), c
 
 
-def slope(ev, j, direction):
-    """dδ/ds (times √3) along the manifold from an evaluation, the tangent oriented so that
-    its j-th component has the sign of `direction`."""
-    _, cols, p, d = ev
-    t = tangent(cols)
-    rows = np.arange(len(t))
-    t *= np.sign(t[rows, j] * direction)[:, None]
-    w = p[:, 1] - p[:, 0]
-    dw = d[:, 1] * t[:, 1:2] - d[:, 0] * t[:, 0:1]
-    return np.einsum("ij,ij->i", w, dw) / np.linalg.norm(w, axis=1)
-
-
 # --- branches ---------------------------------------------------------------------------------
 
 
-def trace_branches(curve, grid=256):
+def trace_branches(curve, grid=512):
     """Level curves of the signed-distance field on the (x1, s) grid, stitched across x1 = 0 ≡ 1.
     Returns a list of (x, closed): x (m, 3) labelled parameters unwrapped along the branch;
     for a closed branch the last row repeats the first, shifted by whole laps."""
