@@ -868,6 +868,7 @@ def attractive_region_map(
     delta = np.full((polar_steps, azimuth_steps), np.nan)
     total = polar_steps * azimuth_steps
     done = 0
+    tty = progress is True and hasattr(sys.stderr, "isatty") and sys.stderr.isatty()
     for i, p in enumerate(polar):
         for j, a in enumerate(azimuth):
             try:
@@ -880,9 +881,13 @@ def attractive_region_map(
             done += 1
             if callable(progress):
                 progress(done, total)
-            elif progress and (done == total or done % max(1, total // 50) == 0):
-                bar = "#" * (30 * done // total)
-                print(f"\rattractive region map [{bar:<30s}] {done}/{total}", end="", file=sys.stderr, flush=True)
-    if progress is True:
+            elif progress:
+                if tty and (done == total or done % max(1, total // 50) == 0):
+                    bar = "#" * (30 * done // total)
+                    print(f"\rattractive region map [{bar:<30s}] {done}/{total}", end="", file=sys.stderr, flush=True)
+                elif not tty and (done == total or done % max(1, total // 4) == 0):
+                    # a log file: a few plain lines instead of a redrawn bar
+                    print(f"attractive region map: {done}/{total} views", file=sys.stderr, flush=True)
+    if progress is True and tty:
         print(file=sys.stderr)
     return AttractiveRegionMap(polar, azimuth, delta)
