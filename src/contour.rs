@@ -428,7 +428,7 @@ impl Contour {
         for rel in [1e-4, 1e-3] {
             let smoothed = FitOptions {
                 smoothing: Some(rel * size),
-                ..opts.clone()
+                ..opts
             };
             if let Ok(c) = Contour::from_points(&raw, &smoothed) {
                 return Ok(c);

@@ -100,7 +100,7 @@ impl Silhouette {
         for rel in [1e-4, 1e-3] {
             let smoothed = FitOptions {
                 smoothing: Some(rel * self.size()),
-                ..options.clone()
+                ..*options
             };
             if let Ok(c) = Contour::from_points(&pts, &smoothed) {
                 return Ok(c);
@@ -423,8 +423,8 @@ fn remove_spikes(
     };
     // stack entries: a vertex and the mesh edges of the segment leaving it
     let mut st: Vec<(Vec2, Vec<u32>)> = Vec::with_capacity(n);
-    for k in 0..n {
-        let (v, s) = (poly[k], seg(k));
+    for (k, &v) in poly.iter().enumerate() {
+        let s = seg(k);
         if let Some(last) = st.last_mut() {
             if last.0 == v {
                 last.1.extend(s);
