@@ -29,7 +29,8 @@ pub fn largest_gap(normals: &[Vec2]) -> Result<f64> {
         if !(n.x.is_finite() && n.y.is_finite()) {
             return Err(Error::non_finite("normals", i));
         }
-        if n.norm() == 0.0 {
+        // compare components, not the norm: the norm of a tiny vector underflows to zero
+        if n.x == 0.0 && n.y == 0.0 {
             return Err(Error::Contacts {
                 reason: format!("normal {i} is zero"),
             });
@@ -51,6 +52,14 @@ mod tests {
     fn dir(deg: f64) -> Vec2 {
         let a = deg.to_radians();
         Vec2::new(a.cos(), a.sin())
+    }
+
+    #[test]
+    fn tiny_normals_are_not_zero() {
+        // |n|² underflows for 1e-300; the direction is still well defined
+        let n = [dir(0.0), dir(120.0), dir(240.0)].map(|v| v * 1e-300);
+        assert!(!translational_escape(&n).unwrap());
+        assert!(translational_escape(&[Vec2::new(0.0, 0.0)]).is_err());
     }
 
     #[test]

@@ -476,7 +476,12 @@ impl PyCameraModel {
         let uv = rows::<2>(pixels, "pixels")?;
         let pts = uv
             .iter()
-            .map(|p| self.inner.back_project(p[0], p[1], depth))
+            .enumerate()
+            .map(|(i, p)| {
+                self.inner
+                    .back_project(p[0], p[1], depth)
+                    .map_err(|e| row_error(e, "pixels", i))
+            })
             .collect::<crate::error::Result<Vec<Vec2>>>()
             .map_err(to_pyerr)?;
         Ok(vec2_array(py, &pts))
@@ -491,10 +496,12 @@ impl PyCameraModel {
         let p = rows::<2>(points, "points")?;
         let uv = p
             .iter()
-            .map(|q| {
+            .enumerate()
+            .map(|(i, q)| {
                 self.inner
                     .project(Vec2::new(q[0], q[1]), depth)
                     .map(|a| Vec2::new(a[0], a[1]))
+                    .map_err(|e| row_error(e, "points", i))
             })
             .collect::<crate::error::Result<Vec<Vec2>>>()
             .map_err(to_pyerr)?;
@@ -504,5 +511,16 @@ impl PyCameraModel {
         let (fx, fy) = self.inner.focal();
         let (cx, cy) = self.inner.principal_point();
         format!("CameraModel(fx={fx}, fy={fy}, cx={cx}, cy={cy})")
+    }
+}
+
+/// A per-point error of a vectorised call, naming the offending row.
+fn row_error(e: crate::error::Error, what: &str, row: usize) -> crate::error::Error {
+    match e {
+        crate::error::Error::NonFinite { .. } => crate::error::Error::NonFinite {
+            what: what.to_string(),
+            index: row,
+        },
+        other => other,
     }
 }

@@ -171,9 +171,13 @@ impl CameraModel {
     /// Plane point at `depth` seen at pixel `(u, v)` = (column, row).
     ///
     /// # Errors
-    /// [`Error::Parameter`] unless `depth` is finite and positive.
+    /// [`Error::Parameter`] unless `depth` is finite and positive; [`Error::NonFinite`] for
+    /// a NaN or infinite pixel coordinate.
     pub fn back_project(&self, u: f64, v: f64, depth: f64) -> Result<Vec2> {
         Self::check_depth(depth)?;
+        if !(u.is_finite() && v.is_finite()) {
+            return Err(Error::non_finite("pixel", 0));
+        }
         Ok(Vec2::new(
             (u - self.cx) * depth / self.fx,
             (v - self.cy) * depth / self.fy,
@@ -183,9 +187,13 @@ impl CameraModel {
     /// Pixel `(u, v)` at which the plane point `p` at `depth` is seen.
     ///
     /// # Errors
-    /// [`Error::Parameter`] unless `depth` is finite and positive.
+    /// [`Error::Parameter`] unless `depth` is finite and positive; [`Error::NonFinite`] for
+    /// a NaN or infinite point.
     pub fn project(&self, p: Vec2, depth: f64) -> Result<[f64; 2]> {
         Self::check_depth(depth)?;
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            return Err(Error::non_finite("point", 0));
+        }
         Ok([
             self.cx + self.fx * p.x / depth,
             self.cy + self.fy * p.y / depth,
