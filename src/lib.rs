@@ -33,6 +33,8 @@
 //! # Ok::<(), graspar_rs::Error>(())
 //! ```
 #![warn(missing_docs)]
+// No panics on user input: core code returns errors instead of unwrapping (tests may unwrap).
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod batch;
 pub mod contour;

@@ -388,6 +388,8 @@ pub struct FitOptions {
     /// reaches this value.
     pub smoothing: Option<f64>,
     /// Rounds of parameter correction (points re-projected onto the curve, then refit).
+    /// At most [`MAX_PARAMETER_CORRECTIONS`] rounds are run: a larger value is capped (the
+    /// correction has converged long before; the cap bounds the work).
     pub parameter_correction: usize,
     /// Place knots more densely where the curve bends faster: after a first fit, the
     /// parameter is remapped so that each knot span carries a similar share of the
@@ -414,6 +416,9 @@ impl Default for FitOptions {
         }
     }
 }
+
+/// Cap on [`FitOptions::parameter_correction`].
+pub const MAX_PARAMETER_CORRECTIONS: usize = 20;
 
 /// Default number of control points for `n` distinct points: about one per three points
 /// (each knot span then holds several points, which keeps the least-squares problem well
@@ -662,7 +667,7 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
     let corrections = if sparse {
         0
     } else {
-        options.parameter_correction
+        options.parameter_correction.min(MAX_PARAMETER_CORRECTIONS)
     };
     let (spline, mut params) = match options.smoothing.filter(|&s| s > 0.0) {
         Some(target) => {

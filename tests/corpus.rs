@@ -18,7 +18,7 @@ use std::f64::consts::{FRAC_PI_3, PI, TAU};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The corpus may grow, never shrink: raise this when adding cases.
-const CORPUS_CASES: usize = 160;
+const CORPUS_CASES: usize = 212;
 
 enum Expect {
     Err(ErrorCategory),
@@ -290,7 +290,7 @@ fn corpus() -> Vec<Case> {
             Contour::from_points(&circle(200, 1.0, [0.0, 0.0]), &o).map(|_| Ok(()))
         });
     }
-    k.valid("parameter_correction 10^9 stops when converged", || {
+    k.valid("parameter_correction 10^9 is capped", || {
         let o = FitOptions { parameter_correction: 1_000_000_000, ..fo() };
         let c = Contour::from_points(&circle(200, 1.0, [0.0, 0.0]), &o)?;
         ok(rel(c.area(), PI) < 1e-3, "area")
@@ -846,6 +846,7 @@ fn corpus_outcomes_are_as_stated() {
 #[test]
 fn corpus_does_not_shrink() {
     let c = corpus();
+    eprintln!("{} corpus cases", c.len());
     assert!(c.len() >= CORPUS_CASES, "corpus shrank to {} cases (ratchet {CORPUS_CASES})", c.len());
     let mut names: Vec<&str> = c.iter().map(|x| x.name.as_str()).collect();
     names.sort_unstable();

@@ -58,7 +58,7 @@ impl PyContour {
             control_points,
             smoothing,
             adaptive_knots,
-            parameter_correction: parameter_correction.min(20) as usize,
+            parameter_correction: parameter_correction as usize,
             ..FitOptions::default()
         };
         let inner = detach(py, || Contour::from_points(&pts, &opts))?;

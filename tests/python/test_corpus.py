@@ -17,7 +17,7 @@ import pytest
 import graspar_rs as gr
 
 # The corpus may grow, never shrink: raise this when adding cases.
-CORPUS_CASES = 251
+CORPUS_CASES = 355
 
 CASES = []
 
