@@ -18,7 +18,7 @@ use std::f64::consts::{FRAC_PI_3, PI, TAU};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The corpus may grow, never shrink: raise this when adding cases.
-const CORPUS_CASES: usize = 212;
+const CORPUS_CASES: usize = 221;
 
 enum Expect {
     Err(ErrorCategory),
@@ -812,6 +812,63 @@ fn corpus() -> Vec<Case> {
             }
         }
         ok(good, "G = [I I I; C(p1) C(p2) C(p3)]")
+    });
+    // pipeline entry points and the remaining queries
+    k.err("plan_mask of an empty mask", Image, || {
+        let m = vec![0u8; 256];
+        graspar_rs::plan_mask(&ImageView::new(&m, 16, 16)?, &d(), &Gripper::unlimited(), &PlanOptions::default()).map(|_| Ok(()))
+    });
+    k.err("plan_image of a constant image", Image, || {
+        let img = vec![9u8; 256];
+        graspar_rs::plan_image(&ImageView::new(&img, 16, 16)?, &seg(), &d(), &Gripper::unlimited(), &PlanOptions::default()).map(|_| Ok(()))
+    });
+    k.valid("plan_mask of a disk", || {
+        let m = disk_mask(64, 64, 20.0, (32.0, 32.0));
+        let (c, p) = graspar_rs::plan_mask(&ImageView::new(&m, 64, 64)?, &d(), &Gripper::unlimited(), &PlanOptions::default())?;
+        Ok(check_plan(&c, &p))
+    });
+    k.valid("closest_param with 0 samples", || {
+        let c = fit(&egg(200, 1.0, [0.0, 0.0]))?;
+        let q = c.point(0.37);
+        let x = c.closest_param(q, 0);
+        ok((0.0..1.0).contains(&x) && (c.point(x) - q).norm() < 1e-9, &format!("nearest point at {x}"))
+    });
+    k.err("rim_points NaN", Input, || {
+        let s = silhouette(&shapes::icosphere(1.0, 6)?, &Matrix3::identity())?;
+        s.rim_points(&[[0.0, 0.0], [f64::INFINITY, 0.0]]).map(|_| Ok(()))
+    });
+    k.valid("contacts_3d of a planned ellipsoid", || {
+        let s = silhouette(&shapes::ellipsoid(2.0, 1.4, 1.0, 12)?, &Matrix3::identity())?;
+        let c = s.contour(&FitOptions::default())?;
+        let p = plan_2d(&c, &Gripper::unlimited())?;
+        let Some(g) = p.grasps.first() else { return ok(false, "no grasp") };
+        let k3 = graspar_rs::contacts_3d(g, &s)?;
+        // the rim of an ellipsoid seen along z lies at z = 0
+        ok(k3.points().iter().all(|q| q.z.abs() < 1e-3), "rim depth")
+    });
+    k.err("contacts_3d of a grasp far from the silhouette", Contacts, || {
+        let s = silhouette(&shapes::icosphere(1.0, 6)?, &Matrix3::identity())?;
+        let c = fit(&egg(200, 1.0, [50.0, 50.0]))?;
+        let p = plan_2d(&c, &Gripper::unlimited())?;
+        let Some(g) = p.grasps.first() else { return ok(false, "no grasp") };
+        graspar_rs::contacts_3d(g, &s).map(|_| Ok(()))
+    });
+    k.valid("a reused solver agrees with fresh solves", || {
+        let mut solver = graspar_rs::RotationSolver::new();
+        let mut same = true;
+        for z in [[0.5, 0.0, -0.5], [0.1, 0.2, 0.3], [0.0, 0.0, 0.0]] {
+            let (a, b, c) = sym_contacts(1.0, z);
+            let k3 = Contacts3D::new(a, b, c)?;
+            let x = solver.solve(&k3, &RotationOptions::default())?;
+            let y = rotation_step(&k3, &RotationOptions::default())?;
+            same &= (x.rate - y.rate).abs() <= 1e-9 || (x.rate.is_nan() && y.rate.is_nan());
+        }
+        ok(same, "reuse changes the answer")
+    });
+    k.valid("finger positions are equilateral at 1e12", || {
+        let f = graspar_rs::finger_positions(Vec2::new(1e12, -1e12), 0.3, 1e12);
+        let sides: Vec<f64> = (0..3).map(|i| (f[i] - f[(i + 1) % 3]).norm()).collect();
+        ok(sides.iter().all(|s| rel(*s, 3f64.sqrt() * 1e12) < 1e-12), "sides")
     });
     k.0
 }
