@@ -6,7 +6,7 @@ set -uo pipefail
 cd "$(dirname "$0")"
 T="${SECONDS_PER_TARGET:-600}"
 mkdir -p logs
-for target in ${TARGETS:-plan_points mask_contour mesh_silhouette contacts_rotation}; do
+for target in ${TARGETS:-plan_points mask_contour mesh_silhouette contacts_rotation image_pipeline}; do
     mkdir -p "corpus/$target" "artifacts/$target"
     RUSTC_BOOTSTRAP=1 cargo fuzz run -s none -a "$target" "corpus/$target" -- \
         -max_total_time="$T" -jobs=1 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 \
