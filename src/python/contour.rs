@@ -42,9 +42,15 @@ impl PyContour {
         smoothing: Option<f64>,
         control_points: Option<i64>,
         adaptive_knots: bool,
-        parameter_correction: u32,
+        parameter_correction: i64,
     ) -> PyResult<Self> {
         let pts = rows::<2>(points, "points")?;
+        // an int of any size, checked here so that a negative one is an InvalidInputError
+        let parameter_correction = usize::try_from(parameter_correction).map_err(|_| {
+            input_error(format!(
+                "parameter_correction: must be >= 0, got {parameter_correction}"
+            ))
+        })?;
         let control_points = match control_points {
             None => None,
             Some(m) if m >= 0 => Some(m as usize),
@@ -58,7 +64,7 @@ impl PyContour {
             control_points,
             smoothing,
             adaptive_knots,
-            parameter_correction: parameter_correction as usize,
+            parameter_correction,
             ..FitOptions::default()
         };
         let inner = detach(py, || Contour::from_points(&pts, &opts))?;

@@ -221,9 +221,13 @@ pub fn plan_2d_batch_py(
     contours: Vec<PyRef<'_, PyContour>>,
     gripper: &PyGripper,
     min_depth: f64,
-    threads: usize,
+    threads: i64,
     errors: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
+    // checked here so that a negative count is an InvalidInputError, not an OverflowError
+    let threads = usize::try_from(threads).map_err(|_| {
+        super::errors::input_error(format!("threads: must be >= 0, got {threads}"))
+    })?;
     if errors != "raise" && errors != "return" {
         return Err(super::errors::input_error(format!(
             "errors: must be 'raise' or 'return', got {errors:?}"

@@ -240,10 +240,16 @@ cases(
     [
         ("control_points negative", {"control_points": -3}),
         ("parameter_correction negative", {"parameter_correction": -1}),
+    ],
+    gr.InvalidInputError,
+    lambda kw: gr.Contour.from_points(circle(), **kw),
+)
+cases(
+    [
         ("smoothing string", {"smoothing": "a"}),
         ("adaptive_knots string", {"adaptive_knots": "yes"}),
     ],
-    (TypeError, OverflowError, gr.InvalidInputError),
+    TypeError,
     lambda kw: gr.Contour.from_points(circle(), **kw),
 )
 
@@ -303,8 +309,8 @@ cases(
     lambda x: (EGG.tangent(x), EGG.normal(x)),
 )
 case("curvature NaN", gr.InvalidInputError)(lambda: EGG.curvature(float("nan")))
-case("sample 0", (gr.InvalidInputError, ValueError))(lambda: EGG.sample(0))
-case("sample negative", (TypeError, OverflowError, ValueError))(lambda: EGG.sample(-1))
+case("sample 0", gr.InvalidInputError)(lambda: EGG.sample(0))
+case("sample negative", gr.InvalidInputError)(lambda: EGG.sample(-1))
 case("sample 1", Valid(lambda s: s.shape == (1, 2)))(lambda: EGG.sample(1))
 case(
     "normals are unit and inward on the egg",
@@ -395,7 +401,7 @@ case("batch threads=1", Valid(lambda r: batch_equals_serial(r, [EGG, CIRCLE])))(
     lambda: gr.plan_2d_batch([EGG, CIRCLE], UNLIMITED, threads=1)
 )
 case("batch errors bad value", gr.InvalidInputError)(lambda: gr.plan_2d_batch([EGG], UNLIMITED, errors="ignore-all"))
-case("batch threads negative", (TypeError, OverflowError, ValueError))(lambda: gr.plan_2d_batch([EGG], UNLIMITED, threads=-1))
+case("batch threads negative", gr.InvalidInputError)(lambda: gr.plan_2d_batch([EGG], UNLIMITED, threads=-1))
 case("batch contains None", TypeError)(lambda: gr.plan_2d_batch([EGG, None], UNLIMITED))
 case("batch not a sequence", TypeError)(lambda: gr.plan_2d_batch(5, UNLIMITED))
 case("batch min_depth NaN", gr.InvalidInputError)(lambda: gr.plan_2d_batch([EGG], UNLIMITED, min_depth=float("nan")))
@@ -433,7 +439,7 @@ cases(
         ("lines all parallel", (P3, np.array([[1.0, 0.0]] * 3))),
         ("lines coincident points same normal", (np.zeros((3, 2)), np.array([[1.0, 0.0]] * 3))),
     ],
-    (gr.InvalidInputError, gr.ComputationError),
+    gr.ContactError,
     lambda pn: gr.min_triangle_on_lines(*pn),
 )
 case("lines unit triangle", Valid(lambda r: abs(r[1] - 1.0) < 1e-12 and np.allclose(r[2], 0, atol=1e-12)))(
@@ -509,7 +515,7 @@ cases(
     gr.InvalidInputError,
     lambda kw: gr.Contour.from_mask(disk_mask(), **kw),
 )
-case("mask min_area negative", (TypeError, OverflowError, gr.InvalidInputError))(
+case("mask min_area negative", gr.InvalidInputError)(
     lambda: gr.Contour.from_mask(disk_mask(), min_area=-5)
 )
 
@@ -676,7 +682,7 @@ cases(
     gr.InvalidInputError,
     mesh_of,
 )
-case("mesh integral float faces", (gr.InvalidInputError, type(None)))(lambda: (gr.Mesh(V, F.astype(float)), None)[1])
+case("mesh integral float faces", gr.InvalidInputError)(lambda: gr.Mesh(V, F.astype(float)))
 case("mesh tetra", Valid(lambda m: m.is_closed and m.volume == pytest.approx(1 / 6)))(lambda: gr.Mesh(V, F))
 case("mesh duplicate faces dropped", Valid(lambda m: m.duplicate_faces == 4 and m.is_closed))(lambda: gr.Mesh(V, np.r_[F, F]))
 case("mesh zero-area face dropped", Valid(lambda m: m.degenerate_faces == 1))(lambda: gr.Mesh(V, np.r_[F, [[0, 0, 1]]]))
@@ -701,12 +707,12 @@ def write_tmp(suffix, data):
 
 
 case("load missing file", gr.FileReadError)(lambda: gr.Mesh.load(MISSING))
-case("load garbage stl", (gr.FileReadError, gr.MeshError))(lambda: gr.Mesh.load(write_tmp(".stl", b"\x00garbage" * 3)))
-case("load empty obj", (gr.FileReadError, gr.MeshError))(lambda: gr.Mesh.load(write_tmp(".obj", b"")))
-case("load obj bad index", (gr.FileReadError, gr.MeshError))(
+case("load garbage stl", gr.FileReadError)(lambda: gr.Mesh.load(write_tmp(".stl", b"\x00garbage" * 3)))
+case("load empty obj", gr.FileReadError)(lambda: gr.Mesh.load(write_tmp(".obj", b"")))
+case("load obj bad index", gr.FileReadError)(
     lambda: gr.Mesh.load(write_tmp(".obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"))
 )
-case("load unknown extension", (gr.FileReadError, gr.InvalidInputError))(lambda: gr.Mesh.load(write_tmp(".xyz", b"1 2 3")))
+case("load unknown extension", gr.FileReadError)(lambda: gr.Mesh.load(write_tmp(".xyz", b"1 2 3")))
 case("load directory", gr.FileReadError)(lambda: gr.Mesh.load(tempfile.gettempdir()))
 case("load obj triangle", Valid(lambda m: m.faces.shape == (1, 3)))(
     lambda: gr.Mesh.load(write_tmp(".obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"))
@@ -827,7 +833,7 @@ cases(
         ("contacts delta negative", {"delta": -1.0, "center": [0, 0]}),
         ("contacts centre on a contact", {"delta": 1.0, "center": [-1.0, 0.0]}),
     ],
-    (gr.ContactError, gr.InvalidInputError),
+    gr.ContactError,
     lambda kw: gr.Contacts3D(P, N, D, **kw),
 )
 case("contacts centre wrong shape", gr.InvalidInputError)(lambda: gr.Contacts3D(P, N, D, center=[0, 0, 0]))
@@ -885,7 +891,7 @@ cases(
     gr.InvalidInputError,
     lambda kw: gr.rotation_step(CT, settings=gr.RotationSettings(**kw)),
 )
-case("settings max_iter negative", (TypeError, OverflowError, gr.InvalidInputError))(lambda: gr.RotationSettings(max_iter=-1))
+case("settings max_iter negative", gr.InvalidInputError)(lambda: gr.RotationSettings(max_iter=-1))
 case(
     "settings max_iter 1 reports the cap",
     Valid(lambda s: s.iterations <= 1 and s.solver_status in ("MaxIterations", "max_iterations", "AlmostSolved", "Solved") or s.status != "moving"),
@@ -923,9 +929,7 @@ def grasp_matrix_oracle(g):
 case("grasp_matrix", Valid(grasp_matrix_oracle))(lambda: gr.grasp_matrix(P))
 case("grasp_matrix two contacts", Valid(lambda g: g.shape == (6, 6)))(lambda: gr.grasp_matrix(P[:2]))
 case("grasp_matrix (3,2)", gr.InvalidInputError)(lambda: gr.grasp_matrix(np.zeros((3, 2))))
-case("grasp_matrix empty", (gr.InvalidInputError, type(None)))(
-    lambda: (gr.grasp_matrix(np.zeros((0, 3))), None)[1]
-)
+case("grasp_matrix empty", gr.InvalidInputError)(lambda: gr.grasp_matrix(np.zeros((0, 3))))
 case("contact_rows rows are n and p x n", Valid(lambda z: np.allclose(z[:, :3], N) and np.allclose(z[:, 3:], np.cross(P, N))))(
     lambda: gr.contact_rows(C0, [0.0, 0.0, 0.0])
 )
@@ -944,8 +948,8 @@ SIL_E, PLAN_E = egg_plan_on_sphere()
 case("contacts_3d from a plan", Valid(lambda c: np.all(np.isfinite(c.points)) and c.delta > 0))(
     lambda: gr.contacts_3d(PLAN_E.grasps[0], SIL_E)
 )
-case("contacts_3d grasp on another silhouette", (gr.ContactError, gr.InvalidInputError, type(None)))(
-    lambda: (gr.contacts_3d(planned(egg(c=(50.0, 50.0)))[1].grasps[0], SIL_E), None)[1]
+case("contacts_3d grasp on another silhouette", gr.ContactError)(
+    lambda: gr.contacts_3d(planned(egg(c=(50.0, 50.0)))[1].grasps[0], SIL_E)
 )
 case("contacts_3d wrong types", TypeError)(lambda: gr.contacts_3d(SIL_E, PLAN_E.grasps[0]))
 
