@@ -55,7 +55,7 @@ def test_every_grasp_satisfies_the_invariants(c):
         assert np.allclose(g.center + g.delta * u, g.contacts, atol=1e-9 * size)
         # contacts on the contour, by distance to a dense polyline (not by the parameters)
         for p in g.contacts:
-            assert nearest_distance(contour, p) < 1e-4 * size
+            assert nearest_distance(contour, p) < 1e-6 * size
         # Proposition 1: det Z with rows (n_x, n_y, n_y p_x - n_x p_y), p relative to c
         q = (g.contacts - g.center) / g.delta
         z = np.c_[g.normals, g.normals[:, 1] * q[:, 0] - g.normals[:, 0] * q[:, 1]]
