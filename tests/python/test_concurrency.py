@@ -137,3 +137,26 @@ def test_results_do_not_depend_on_earlier_calls():
             pass
     assert plan_key(gr.plan_2d(c, UNLIMITED)) == first
     assert pickle.dumps(first) == pickle.dumps(plan_key(gr.plan_2d(c, UNLIMITED)))
+
+
+def test_rotation_step_does_not_depend_on_the_threads_solver_history():
+    """rotation_step keeps one solver per thread (its factorisation pattern is reused): a
+    fresh thread, with a new solver, must give the result of a thread whose solver has solved
+    many other programmes, with other settings, bit for bit."""
+    import threading
+
+    target = contacts_for(11)
+    for s in range(40):
+        gr.rotation_step(contacts_for(100 + s))
+        gr.rotation_step(contacts_for(200 + s), settings=gr.RotationSettings(equilibrate=True, max_iter=50))
+    seasoned = gr.rotation_step(target)
+    out = {}
+
+    def fresh():
+        st = gr.rotation_step(target)
+        out["fresh"] = (st.twist.tobytes(), st.rate, st.status, st.iterations)
+
+    t = threading.Thread(target=fresh)
+    t.start()
+    t.join()
+    assert out["fresh"] == (seasoned.twist.tobytes(), seasoned.rate, seasoned.status, seasoned.iterations)
