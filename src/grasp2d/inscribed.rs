@@ -350,7 +350,12 @@ pub struct Branch {
 /// Limits and resolution of the tracer.
 #[derive(Debug, Clone, Copy)]
 pub struct TraceOptions {
-    /// Number of seed planes `x1 = s_k`.
+    /// Number of seed planes `x1 = s_k` (default 64). Every branch that crosses one of the
+    /// planes is found and then traced whole; a branch that is a closed island lying entirely
+    /// between two neighbouring planes — finger 1's parameter confined to less than 1/64 of
+    /// the perimeter — is not seeded. The brute-force test (128 planes plus a dense polyline
+    /// search) found none on the shape battery; raise this for outlines with very fine,
+    /// isolated detail.
     pub seed_planes: usize,
     /// Polyline samples of the contour used for seeding (0 picks from the spline size).
     pub seed_samples: usize,
