@@ -353,9 +353,9 @@ pub struct TraceOptions {
     /// Number of seed planes `x1 = s_k` (default 64). Every branch that crosses one of the
     /// planes is found and then traced whole; a branch that is a closed island lying entirely
     /// between two neighbouring planes — finger 1's parameter confined to less than 1/64 of
-    /// the perimeter — is not seeded. The brute-force test (128 planes plus a dense polyline
-    /// search) found none on the shape battery; raise this for outlines with very fine,
-    /// isolated detail.
+    /// the perimeter — is not seeded. The brute-force test's shape battery has one such
+    /// island at the default (a small trap near a sharp corner of its deepest blob; that test
+    /// runs with 128 planes); raise this for outlines with fine, isolated detail.
     pub seed_planes: usize,
     /// Polyline samples of the contour used for seeding (0 picks from the spline size).
     pub seed_samples: usize,
