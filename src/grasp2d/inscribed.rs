@@ -350,10 +350,9 @@ pub struct Branch {
 /// Limits and resolution of the tracer.
 #[derive(Debug, Clone, Copy)]
 pub struct TraceOptions {
-    /// Number of seed planes `x1 = s_k` (default 64). Every branch that crosses one of the
-    /// planes is found and then traced whole; a branch that is a closed island lying entirely
-    /// between two neighbouring planes — finger 1's parameter confined to less than 1/64 of
-    /// the perimeter — is not seeded. The brute-force test's shape battery has one such
+    /// Number of seed planes `x1 = s_k` (default 64). Every branch whose contact parameters
+    /// cross one of the planes is found and then traced whole; a closed island whose three
+    /// contacts each stay within less than 1/64 of the perimeter is not seeded. The brute-force test's shape battery has one such
     /// island at the default (a small trap near a sharp corner of its deepest blob; that test
     /// runs with 128 planes); raise this for outlines with fine, isolated detail.
     pub seed_planes: usize,
