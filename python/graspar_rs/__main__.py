@@ -41,15 +41,13 @@ def grasp_dict(g: Any) -> Dict[str, Any]:
 
 
 def _plotting() -> Any:
-    try:
-        import matplotlib
+    from .plot import _plt
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+    try:
+        return _plt()
     except ImportError:
         print("matplotlib is not installed: no figures (pip install 'graspar_rs[plot]')", file=sys.stderr)
         return None
-    return plt
 
 
 # ----------------------------------------------------------------------------- demo

@@ -12,21 +12,24 @@ rule from the same starts.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from . import shapes
-from ._core import Gripper, Mesh
+from ._core import Gripper, Mesh, silhouette
 from .viewpoint import (
     AttractiveRegionMap,
+    CallbackViewSource,
     LoopResult,
     MeshViewSource,
     ViewpointLoop,
+    _check_rotation,
     attractive_region_map,
     rotation_about,
     rotation_from_view,
+    view_sphere_point,
 )
 
 __all__ = ["FakeCamera", "PaperSimulation", "START_CAMERAS", "camera_start", "paper_gripper", "paper_mineral", "paper_simulation"]
@@ -54,8 +57,7 @@ def paper_gripper() -> Gripper:
 def camera_start(polar_deg: float, azimuth_deg: float) -> np.ndarray:
     """Object → gripper rotation for a camera at (polar, azimuth) degrees in the object's frame,
     with the object held at :data:`OBJECT_ORIENTATION` in the world."""
-    p, a = math.radians(polar_deg), math.radians(azimuth_deg)
-    cam_obj = np.array([math.sin(p) * math.cos(a), math.sin(p) * math.sin(a), math.cos(p)])
+    cam_obj = view_sphere_point(math.radians(polar_deg), math.radians(azimuth_deg))
     cam_world = OBJECT_ORIENTATION @ cam_obj
     world_to_gripper = rotation_from_view(-cam_world)
     return world_to_gripper @ OBJECT_ORIENTATION
@@ -69,7 +71,6 @@ class PaperSimulation:
     runs: Dict[str, List[LoopResult]]
     starts: List[np.ndarray]
     region: Optional[AttractiveRegionMap] = None
-    extra: Dict[str, Any] = field(default_factory=dict)
 
     def summary(self) -> Dict[str, Any]:
         out: Dict[str, Any] = {
@@ -135,8 +136,6 @@ class FakeCamera:
         supersample: int = 4,
         seed: int = 0,
     ) -> None:
-        from .viewpoint import _check_rotation
-
         self.mesh = mesh
         self.rotation = np.eye(3) if rotation is None else _check_rotation(rotation)
         self.size = int(size)
@@ -151,18 +150,15 @@ class FakeCamera:
 
     def render(self) -> np.ndarray:
         """The current view as a (size, size) uint8 image."""
-        from ._core import silhouette
-
-        outline = silhouette(self.mesh, self.rotation).outline
-        return self._rasterise(outline)
+        return self.observe()[0]
 
     def _rasterise(self, outline: np.ndarray) -> np.ndarray:
         n, ss, px = self.size, self.supersample, self.pixel_size
         ox, oy = self.origin
         # sample points: ss × ss per pixel, at plane coordinates
         offs = (np.arange(ss) + 0.5) / ss - 0.5
-        xs = ox + (np.arange(n)[:, None] + offs[None, :]).reshape(-1) * px
-        ys = oy + (np.arange(n)[:, None] + offs[None, :]).reshape(-1) * px
+        samples = (np.arange(n)[:, None] + offs[None, :]).reshape(-1) * px  # square image
+        xs, ys = ox + samples, oy + samples
         p0 = outline
         p1 = np.roll(outline, -1, axis=0)
         cover = np.zeros((n * ss, n * ss), dtype=bool)
@@ -182,21 +178,15 @@ class FakeCamera:
 
     def observe(self) -> Any:
         """``(image, depth)`` for :class:`~graspar_rs.viewpoint.CallbackViewSource`."""
-        from ._core import silhouette
-
         sil = silhouette(self.mesh, self.rotation)
         image = self._rasterise(sil.outline)
         return image, (lambda p: np.atleast_1d(sil.depth_at(p)))
 
     def rotate(self, axis: Any, angle: float) -> None:
         """Turn the object by ``angle`` about the gripper-frame ``axis`` (the camera orbits)."""
-        from .viewpoint import rotation_about
-
         self.rotation = rotation_about(axis, angle) @ self.rotation
         self.moves.append((np.asarray(axis, dtype=float), float(angle)))
 
     def source(self, **kwargs: Any) -> Any:
         """A :class:`~graspar_rs.viewpoint.CallbackViewSource` around this camera."""
-        from .viewpoint import CallbackViewSource
-
         return CallbackViewSource(self.observe, self.rotate, pixel_size=self.pixel_size, origin=self.origin, **kwargs)

@@ -58,6 +58,7 @@ __all__ = [
     "camera_rotation",
     "rotation_about",
     "rotation_from_view",
+    "view_sphere_point",
 ]
 
 PERIOD = 2.0 * math.pi / 3.0
@@ -104,6 +105,13 @@ def rotation_from_view(direction: Union[Sequence[float], np.ndarray], up: Union[
     e1 /= np.linalg.norm(e1)
     e2 = np.cross(d, e1)
     return np.vstack([e1, e2, d])
+
+
+def _descent_axis(gradient: np.ndarray) -> Optional[np.ndarray]:
+    """The unit horizontal axis of steepest descent, ``-(g_x, g_y, 0) / |·|`` (None for 0)."""
+    a = np.array([-gradient[0], -gradient[1], 0.0])
+    n = float(np.linalg.norm(a))
+    return a / n if n > 0 else None
 
 
 def camera_position(rotation: np.ndarray) -> np.ndarray:
@@ -512,6 +520,9 @@ class ViewpointLoop:
         self.direction = direction
         self.closing = closing
         self.min_depth = min_depth
+        # per run: camera moves made, and the last line search's step (the next one's scale)
+        self._moves = 0
+        self._last_step: Optional[float] = None
 
     # ----------------------------------------------------------------- one view
 
@@ -556,9 +567,14 @@ class ViewpointLoop:
         dt = abs((b.theta - a.theta + PERIOD / 2) % PERIOD - PERIOD / 2)
         return dc + dt + abs(b.delta - a.delta) / d
 
-    def _move(self, axis: np.ndarray, angle: float) -> None:
+    def _turn(self, views: List[View], axis: np.ndarray, angle: float, previous: Optional[Grasp2D]) -> View:
+        """Record the move on the last view, make it, and observe the next view (appended)."""
+        views[-1].move_axis, views[-1].step = axis, angle
         self.source.rotate(axis, angle)
         self._moves += 1
+        view = self._view(len(views), previous)
+        views.append(view)
+        return view
 
     # ----------------------------------------------------------------- run
 
@@ -591,12 +607,7 @@ class ViewpointLoop:
     def _axis_for(self, view: View) -> Optional[np.ndarray]:
         if self.direction == "programme":
             return view.axis
-        g = view.gradient
-        if g is None:
-            return None
-        a = np.array([-g[0], -g[1], 0.0])
-        n = float(np.linalg.norm(a))
-        return a / n if n > 0 else None
+        return None if view.gradient is None else _descent_axis(view.gradient)
 
     def _stop_status(self, view: View) -> Optional[str]:
         if view.grasp is None:
@@ -618,10 +629,7 @@ class ViewpointLoop:
             axis = self._axis_for(cur)
             if axis is None:
                 return "stationary"
-            cur.move_axis, cur.step = axis, self.step
-            self._move(axis, self.step)
-            nxt = self._view(len(views), cur.grasp)
-            views.append(nxt)
+            nxt = self._turn(views, axis, self.step, cur.grasp)
             if nxt.grasp is None:
                 return "no_grasp"
             if not nxt.switched and nxt.delta >= cur.delta * (1.0 - self.tolerance):
@@ -644,11 +652,11 @@ class ViewpointLoop:
                 slope0 = float(grad @ axis)
             else:
                 d = grad if cross is None else cross
-                n = float(np.linalg.norm(d))
-                if n == 0.0:
+                descent = _descent_axis(d)
+                if descent is None:
                     return "bottom"
-                axis = -d / n
-                slope0 = -n
+                axis = descent
+                slope0 = -float(np.linalg.norm(d[:2]))
             # negligible slope: even the largest first turn (2·step_deg, or step_deg / 2 along a
             # valley floor) could not lower δ by tolerance·δ
             reach = (0.5 if cross is not None else 2.0) * self.step
@@ -699,12 +707,8 @@ class ViewpointLoop:
         while True:
             if len(views) >= self.max_views:
                 return "max_views"
-            move = trial - pos
-            views[-1].move_axis, views[-1].step = axis, move
-            self._move(axis, move)
+            v = self._turn(views, axis, trial - pos, best[3].grasp)
             pos = trial
-            v = self._view(len(views), best[3].grasp)
-            views.append(v)
             if v.grasp is None:
                 return "no_grasp"
             if v.switched:
@@ -745,16 +749,11 @@ class ViewpointLoop:
             a, fa, sa = lo[0], lo[1], lo[2]
             b, fb, sb = hi[0], hi[1], hi[2]
             width = b - a
-            # done when the bracket is so narrow that, with slopes no steeper than at its ends,
-            # the bottom cannot lie more than tolerance·δ below the lowest view
             # Done when (i) the end tangents, which bound a convex bottom from below, leave less
             # than tolerance·δ under the lowest view, or (ii) the bracket is so narrow that,
             # with slopes no steeper than at its ends, the bottom cannot lie deeper than that.
-            bound = -math.inf
-            if sb > sa:
-                tx = (fb - fa + sa * a - sb * b) / (sa - sb)
-                if a <= tx <= b:
-                    bound = fa + sa * (tx - a)
+            tx = (fb - fa + sa * a - sb * b) / (sa - sb) if sb > sa else math.nan
+            bound = fa + sa * (tx - a) if a <= tx <= b else -math.inf
             if best[1] - bound <= tol or width * max(abs(sa), abs(sb)) <= 2.0 * tol or width <= 1e-9:
                 self._last_step = best[0] if best[0] > 0 else None
                 if v.delta > best[1] + tol:
@@ -778,7 +777,6 @@ class ViewpointLoop:
                 trial = pos - jump if moved == "hi" else pos + jump
                 trial = min(max(trial, a + 0.02 * width), b - 0.02 * width)
                 continue
-            tx = (fb - fa + sa * a - sb * b) / (sa - sb) if sb > sa else math.nan
             trial = self._interpolate(lo, hi, tx if kinked else None)
 
     @staticmethod
@@ -808,12 +806,7 @@ class ViewpointLoop:
         observe again so that the last view is where the camera is (within the view limit)."""
         if abs(best[0] - pos) <= 1e-15 or len(views) >= self.max_views:
             return
-        move = best[0] - pos
-        views[-1].move_axis, views[-1].step = axis, move
-        self._move(axis, move)
-        views.append(self._view(len(views), best[3].grasp))
-
-    _last_step: Optional[float] = None
+        self._turn(views, axis, best[0] - pos, best[3].grasp)
 
 
 # --------------------------------------------------------------------------- the map
@@ -840,9 +833,14 @@ class AttractiveRegionMap:
         }
 
 
+def view_sphere_point(polar: float, azimuth: float) -> np.ndarray:
+    """The unit vector at ``polar`` (from +z) and ``azimuth`` (about z), radians."""
+    return np.array([math.sin(polar) * math.cos(azimuth), math.sin(polar) * math.sin(azimuth), math.cos(polar)])
+
+
 def camera_rotation(polar: float, azimuth: float) -> np.ndarray:
     """Object → gripper rotation for a camera at polar/azimuth angles on the view sphere."""
-    cam = np.array([math.sin(polar) * math.cos(azimuth), math.sin(polar) * math.sin(azimuth), math.cos(polar)])
+    cam = view_sphere_point(polar, azimuth)
     return rotation_from_view(-cam, up=(0.0, 0.0, 1.0) if abs(cam[2]) < 0.999 else (1.0, 0.0, 0.0))
 
 

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import graspar_rs as gr
+from oracles import largest_gap, polygon_area
 
 # The corpus may grow, never shrink: raise this when adding cases.
 CORPUS_CASES = 364
@@ -60,16 +61,6 @@ def star(teeth, n, amp):
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     r = 1 + amp * np.cos(teeth * t)
     return np.c_[r * np.cos(t), r * np.sin(t)]
-
-
-def polygon_area(p):
-    x, y = p[:, 0], p[:, 1]
-    return 0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
-
-
-def largest_gap(normals):
-    a = np.sort(np.arctan2(normals[:, 1], normals[:, 0]))
-    return max(np.max(np.diff(a)), a[0] + 2 * np.pi - a[-1])
 
 
 EGG = gr.Contour.from_points(egg())

@@ -12,6 +12,7 @@ from scipy.spatial.transform import Rotation
 
 import graspar_rs as gr
 from graspar_rs import shapes
+from oracles import polygon_area
 
 
 def rotations(n, seed):
@@ -41,11 +42,6 @@ def union_exterior(mesh, r):
 
 def boundary_distance(points, ring):
     return shapely.distance(shapely.points(points), ring.exterior)
-
-
-def polygon_area(p):
-    x, y = p[:, 0], p[:, 1]
-    return 0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
 JAGGED = [shapes.noisy_sphere(1.0, 7, 0.3, seed=s) for s in range(3)] + [

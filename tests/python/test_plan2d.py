@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import graspar_rs as gr
+from oracles import largest_gap, nearest_distance
 
 FINGERS = np.array([np.pi, np.pi / 3, -np.pi / 3])
 
@@ -19,23 +20,6 @@ def blob(seed, amp=0.3, n=300):
 
 def unlimited():
     return gr.Gripper(1e9, 0.0)
-
-
-def nearest_distance(contour, p, n=20000):
-    s = contour.sample(n)
-    i = np.argmin(((s - p) ** 2).sum(1))
-    # refine on the neighbouring chords
-    best = np.inf
-    for j in (i - 1, i):
-        a, b = s[j % n], s[(j + 1) % n]
-        t = np.clip(np.dot(p - a, b - a) / np.dot(b - a, b - a), 0, 1)
-        best = min(best, np.linalg.norm(a + t * (b - a) - p))
-    return best
-
-
-def largest_gap(normals):
-    a = np.sort(np.arctan2(normals[:, 1], normals[:, 0]))
-    return max(np.max(np.diff(a)), a[0] + 2 * np.pi - a[-1])
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 5])

@@ -14,6 +14,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
 import graspar_rs as gr
+from oracles import largest_gap, nearest_distance
 
 FINGERS = np.array([np.pi, np.pi / 3, -np.pi / 3])
 UNLIMITED = gr.Gripper(1e9, 0.0)
@@ -28,22 +29,6 @@ def radial(c, n=200):
     return np.c_[r * np.cos(t), r * np.sin(t)]
 
 
-def largest_gap(normals):
-    a = np.sort(np.arctan2(normals[:, 1], normals[:, 0]))
-    return max(np.max(np.diff(a), initial=0.0), a[0] + 2 * np.pi - a[-1])
-
-
-def nearest_distance(contour, p, n=8000):
-    s = contour.sample(n)
-    i = np.argmin(((s - p) ** 2).sum(1))
-    best = np.inf
-    for j in (i - 1, i):
-        a, b = s[j % n], s[(j + 1) % n]
-        t = np.clip(np.dot(p - a, b - a) / np.dot(b - a, b - a), 0, 1)
-        best = min(best, np.linalg.norm(a + t * (b - a) - p))
-    return best
-
-
 @settings(max_examples=25, **SETTINGS)
 @given(coef)
 def test_every_grasp_satisfies_the_invariants(c):
@@ -55,7 +40,7 @@ def test_every_grasp_satisfies_the_invariants(c):
         assert np.allclose(g.center + g.delta * u, g.contacts, atol=1e-9 * size)
         # contacts on the contour, by distance to a dense polyline (not by the parameters)
         for p in g.contacts:
-            assert nearest_distance(contour, p) < 1e-6 * size
+            assert nearest_distance(contour, p, n=8000) < 1e-6 * size
         # Proposition 1: det Z with rows (n_x, n_y, n_y p_x - n_x p_y), p relative to c
         q = (g.contacts - g.center) / g.delta
         z = np.c_[g.normals, g.normals[:, 1] * q[:, 0] - g.normals[:, 0] * q[:, 1]]

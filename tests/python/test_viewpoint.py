@@ -145,15 +145,24 @@ def test_summary_is_json(sim):
 
 
 def test_rate_negligible_at_symmetric_view_stops():
-    """Seen along the axis of a body with 3-fold symmetry and a plane of symmetry, the
-    programme has nothing to gain: 'stationary' at once."""
-    # a triangular prism with rounded edges seen along its axis: symmetric under 120°
-    mesh = shapes.mineral_cone(1.0, 2.0, 0.2, 3 * 16)
-    res = ViewpointLoop(MeshViewSource(mesh), gr.Gripper(3.0, 0.05), max_views=5).run(np.eye(3))
-    # along the cone's axis the outline is a regular polygon: no bowl deep enough, or a
-    # stationary programme; either way the loop must not wander
-    assert res.reason in ("no_grasp", "stationary")
-    assert not res.converged or res.moves == 0
+    """Design note §6: contacts symmetric under a 120° turn about Z_g at equal depth leave the
+    programme nothing to gain — both strategies stop at once with 'stationary'; tilt the depth
+    and the same outline gets a positive rate and a move."""
+    t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
+    r = 1 + 0.1 * np.cos(3 * t)
+    pts = np.c_[r * np.cos(t), r * np.sin(t)]
+    gripper = gr.Gripper(3.0, 0.05)
+    for strategy in ("fixed", "adaptive"):
+        moves = []
+        src = CallbackViewSource(lambda: (pts, 0.7), lambda a, angle: moves.append(angle))
+        res = ViewpointLoop(src, gripper, strategy=strategy).run()
+        assert res.reason == "stationary" and res.converged, strategy
+        assert res.moves == 0 and moves == []
+        assert res.views[0].status == "stationary" and res.views[0].axis is None
+    tilted = CallbackViewSource(lambda: (pts, lambda p: 0.3 * p[:, 0]), lambda a, angle: None)
+    res = ViewpointLoop(tilted, gripper, max_views=3).run()
+    assert res.views[0].status == "optimal" and res.views[0].rate > 1e-3
+    assert res.moves >= 1
 
 
 def test_max_views_and_no_grasp():
