@@ -417,20 +417,33 @@ impl Contour {
             ..Default::default()
         };
         // Where the contour is concave with a radius under r, the offset has a real concave
-        // corner (two offset branches meet); a least-squares spline through it can ring into a
-        // tiny loop. Then smooth a little: an RMS of 1e-4 and 1e-3 of the size is far below
-        // what a finger can feel.
-        let first = Contour::from_points(&raw, &opts);
-        if first.is_ok() {
+        // corner (two offset branches meet), which the fit may ring into a tiny loop at.
+        Contour::fit_exact_outline(&raw, &opts, self.size())
+    }
+
+    /// [`Contour::from_points`] for the points of an exact outline (a silhouette's, an offset
+    /// curve's). A least-squares spline through a sharp corner of such an outline can ring
+    /// into a tiny loop there; when the fit fails and no smoothing was asked for, it is
+    /// retried with a little smoothing — an RMS of 1e-4, then 1e-3, of `size`, far below what
+    /// a finger can feel. The first error is returned if every try fails.
+    ///
+    /// # Errors
+    /// As [`Contour::from_points`].
+    pub(crate) fn fit_exact_outline(
+        points: &[[f64; 2]],
+        options: &FitOptions,
+        size: f64,
+    ) -> Result<Contour> {
+        let first = Contour::from_points(points, options);
+        if first.is_ok() || options.smoothing.is_some() {
             return first;
         }
-        let size = self.size();
         for rel in [1e-4, 1e-3] {
             let smoothed = FitOptions {
                 smoothing: Some(rel * size),
-                ..opts
+                ..*options
             };
-            if let Ok(c) = Contour::from_points(&raw, &smoothed) {
+            if let Ok(c) = Contour::from_points(points, &smoothed) {
                 return Ok(c);
             }
         }

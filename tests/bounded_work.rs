@@ -1,23 +1,14 @@
 //! Bounded work: pathological inputs return (an answer, or a reported cap), never spin.
 //! No timing assertions: each test asserts that the call returns and what it returns.
 
+mod common;
+
 use graspar_rs::mesh::shapes;
 use graspar_rs::{
     algorithm1, objects_from_mask, plan_2d, plan_2d_with, silhouette, Contour, Error, FitOptions,
     Gripper, ImageView, PlanOptions, VisionOptions,
 };
 use nalgebra::Matrix3;
-use std::f64::consts::TAU;
-
-fn star(teeth: usize, n: usize, amp: f64) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|k| {
-            let t = k as f64 / n as f64 * TAU;
-            let r = 1.0 + amp * (teeth as f64 * t).cos();
-            [r * t.cos(), r * t.sin()]
-        })
-        .collect()
-}
 
 fn on_contour(c: &Contour, p: &graspar_rs::Plan2D) {
     for g in &p.grasps {
@@ -29,7 +20,11 @@ fn on_contour(c: &Contour, p: &graspar_rs::Plan2D) {
 
 #[test]
 fn a_star_with_hundreds_of_bowls_is_planned() {
-    let c = Contour::from_points(&star(300, 6000, 0.01), &FitOptions::default()).unwrap();
+    let c = Contour::from_points(
+        &common::star(300, 0.01).points(6000),
+        &FitOptions::default(),
+    )
+    .unwrap();
     let p = plan_2d(&c, &Gripper::unlimited()).unwrap();
     // one bowl per tooth at least: the landscape is resolved, not truncated
     assert!(p.grasps.len() >= 300, "{} bowls", p.grasps.len());
@@ -38,7 +33,11 @@ fn a_star_with_hundreds_of_bowls_is_planned() {
 
 #[test]
 fn a_star_with_a_thousand_teeth_returns() {
-    let c = Contour::from_points(&star(1000, 16000, 0.003), &FitOptions::default()).unwrap();
+    let c = Contour::from_points(
+        &common::star(1000, 0.003).points(16000),
+        &FitOptions::default(),
+    )
+    .unwrap();
     match plan_2d(&c, &Gripper::unlimited()) {
         Ok(p) => on_contour(&c, &p),
         Err(e) => assert!(matches!(e, Error::IterationLimit { .. }), "{e}"),
@@ -47,7 +46,11 @@ fn a_star_with_a_thousand_teeth_returns() {
 
 #[test]
 fn the_step_cap_is_reported() {
-    let c = Contour::from_points(&star(300, 6000, 0.01), &FitOptions::default()).unwrap();
+    let c = Contour::from_points(
+        &common::star(300, 0.01).points(6000),
+        &FitOptions::default(),
+    )
+    .unwrap();
     let o = PlanOptions {
         max_steps: 1000,
         ..PlanOptions::default()
@@ -61,7 +64,8 @@ fn the_step_cap_is_reported() {
 #[test]
 fn near_circles_return_without_spurious_bowls() {
     for eps in [1e-6, 1e-9, 1e-12, 0.0] {
-        let c = Contour::from_points(&star(5, 400, eps), &FitOptions::default()).unwrap();
+        let c = Contour::from_points(&common::star(5, eps).points(400), &FitOptions::default())
+            .unwrap();
         let p = plan_2d(&c, &Gripper::unlimited()).unwrap();
         // any bowl reported sits at δ ≈ 1 (every inscribed triangle of a circle has δ = r)
         for g in &p.grasps {
@@ -72,7 +76,11 @@ fn near_circles_return_without_spurious_bowls() {
 
 #[test]
 fn algorithm1_on_a_star_returns() {
-    let c = Contour::from_points(&star(300, 6000, 0.01), &FitOptions::default()).unwrap();
+    let c = Contour::from_points(
+        &common::star(300, 0.01).points(6000),
+        &FitOptions::default(),
+    )
+    .unwrap();
     match algorithm1(&c, &Gripper::unlimited(), 1e-9) {
         // the paper's bisection is local: on a many-toothed star it may stop in a small
         // triangle inside one tooth, which it must then label a trap
@@ -94,9 +102,9 @@ fn parameter_correction_is_capped() {
         parameter_correction: 1_000_000_000,
         ..FitOptions::default()
     };
-    let c = Contour::from_points(&star(3, 300, 0.1), &o).unwrap();
+    let c = Contour::from_points(&common::star(3, 0.1).points(300), &o).unwrap();
     let d = Contour::from_points(
-        &star(3, 300, 0.1),
+        &common::star(3, 0.1).points(300),
         &FitOptions {
             parameter_correction: graspar_rs::spline::MAX_PARAMETER_CORRECTIONS,
             ..FitOptions::default()

@@ -3,6 +3,8 @@
 //! panic (each runs under `catch_unwind`). The Python corpus (`tests/python/test_corpus.py`)
 //! covers the bindings: shapes, dtypes and Python types.
 
+mod common;
+
 use graspar_rs::grasp3d::contacts::Vec3;
 use graspar_rs::grasp3d::{contact_matrix, grasp_matrix, normal_matrix};
 use graspar_rs::mesh::shapes;
@@ -77,16 +79,6 @@ fn egg(n: usize, s: f64, c: [f64; 2]) -> Vec<[f64; 2]> {
                 c[0] + s * (2.0 * t.cos() + 0.3 * (2.0 * t).cos()),
                 c[1] + s * 1.4 * t.sin(),
             ]
-        })
-        .collect()
-}
-
-fn star(teeth: usize, n: usize, amp: f64) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|k| {
-            let t = k as f64 / n as f64 * TAU;
-            let r = 1.0 + amp * (teeth as f64 * t).cos();
-            [r * t.cos(), r * t.sin()]
         })
         .collect()
 }
@@ -510,11 +502,13 @@ fn corpus() -> Vec<Case> {
     );
     k.valid(
         "plan near-circle (1e-9 bump)",
-        plan_ok(star(5, 400, 1e-9), un, |_| true),
+        plan_ok(common::star(5, 1e-9).points(400), un, |_| true),
     );
     k.valid(
         "plan star 60 teeth",
-        plan_ok(star(60, 2400, 0.02), un, |p| !p.grasps.is_empty()),
+        plan_ok(common::star(60, 0.02).points(2400), un, |p| {
+            !p.grasps.is_empty()
+        }),
     );
     k.valid("plan square", plan_ok(square, un, |p| !p.grasps.is_empty()));
     k.valid("plan gripper too small", || {

@@ -3,6 +3,9 @@
 //! monotone-chain convex hull, closed-form rims of spheres and ellipsoids, parry's point
 //! queries, and exact boxes.
 
+mod common;
+
+use common::shoelace;
 use graspar_rs::mesh::shapes;
 use graspar_rs::{contacts_3d, plan_2d, silhouette, Error, FitOptions, Gripper, Mesh, Vec2};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
@@ -50,14 +53,6 @@ fn in_triangle(t: &[Vec2; 3], p: Vec2) -> bool {
 
 fn in_union(tris: &[[Vec2; 3]], p: Vec2) -> bool {
     tris.iter().any(|t| in_triangle(t, p))
-}
-
-fn shoelace(p: &[Vec2]) -> f64 {
-    let n = p.len();
-    (0..n)
-        .map(|i| p[i].x * p[(i + 1) % n].y - p[(i + 1) % n].x * p[i].y)
-        .sum::<f64>()
-        / 2.0
 }
 
 fn seg_dist(a: Vec2, b: Vec2, q: Vec2) -> f64 {

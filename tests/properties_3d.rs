@@ -2,6 +2,9 @@
 //! oracles written here (a 2D convex hull, triangle areas), and the rotation programme's
 //! constraints recomputed from the twist it returns.
 
+mod common;
+
+use common::shoelace;
 use graspar_rs::grasp3d::contacts::Vec3;
 use graspar_rs::mesh::shapes;
 use graspar_rs::{rotation_step, silhouette, Contacts3D, Mesh, RotationOptions, Vec2};
@@ -57,14 +60,6 @@ fn project(m: &Mesh, r: &Matrix3<f64>) -> Vec<[f64; 2]> {
             [q.x, q.y]
         })
         .collect()
-}
-
-fn shoelace(p: &[Vec2]) -> f64 {
-    let n = p.len();
-    (0..n)
-        .map(|i| p[i].x * p[(i + 1) % n].y - p[(i + 1) % n].x * p[i].y)
-        .sum::<f64>()
-        / 2.0
 }
 
 /// Whether two closed segments properly cross (interiors meet at one point).

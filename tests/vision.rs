@@ -2,6 +2,9 @@
 //! supersampling, distances measured to the true curve (a dense polyline of it), plans
 //! compared with plans of the true curve. Nothing here calls the front end's internals.
 
+mod common;
+
+use common::shoelace;
 use graspar_rs::vision::{
     grey_levels, objects_from_image, objects_from_mask, plan_image, CameraModel, ImageView,
     PixelFrame, Segmentation, VisionOptions,
@@ -95,17 +98,6 @@ impl Shape {
         let p = self.dense(20000);
         shoelace(&p)
     }
-}
-
-fn shoelace(p: &[Vec2]) -> f64 {
-    let n = p.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (p[i], p[(i + 1) % n]);
-            a.x * b.y - a.y * b.x
-        })
-        .sum::<f64>()
-        / 2.0
 }
 
 /// Area coverage of each pixel (pixel (r, c) is the square of side 1 centred on (c, r)),

@@ -84,29 +84,14 @@ impl Silhouette {
     /// the least-squares fit: the spline would cut its corners by a large fraction of the
     /// size. So every edge longer than `perimeter / OUTLINE_SAMPLES` is subdivided evenly
     /// first; the outline's own vertices are kept. Dense outlines are fitted as they are.
+    /// When that fit fails and no smoothing was asked for, it is retried with an RMS of 1e-4,
+    /// then 1e-3, of the size (a spline can ring into a tiny loop at a sharp corner).
     ///
     /// # Errors
     /// As [`Contour::from_points`]; an outline that touches itself at a vertex (two pieces
     /// meeting at one point) is [`Error::SelfIntersecting`].
     pub fn contour(&self, options: &FitOptions) -> Result<Contour> {
-        let pts = self.fit_points();
-        let first = Contour::from_points(&pts, options);
-        if first.is_ok() || options.smoothing.is_some() {
-            return first;
-        }
-        // A least-squares spline through a sharp corner of a polyhedron's outline can ring into
-        // a tiny loop there. The outline is exact, so a little smoothing (an RMS of 1e-4, then
-        // 1e-3, of the size) costs nothing a finger could feel and removes the loop.
-        for rel in [1e-4, 1e-3] {
-            let smoothed = FitOptions {
-                smoothing: Some(rel * self.size()),
-                ..*options
-            };
-            if let Ok(c) = Contour::from_points(&pts, &smoothed) {
-                return Ok(c);
-            }
-        }
-        first
+        Contour::fit_exact_outline(&self.fit_points(), options, self.size())
     }
 
     /// The points [`Silhouette::contour`] fits: the outline with long edges subdivided.

@@ -23,6 +23,18 @@ pub fn detach<T: Send>(py: Python<'_>, f: impl FnOnce() -> CoreResult<T> + Send)
     py.detach(f).map_err(to_pyerr)
 }
 
+/// `numpy.asarray(obj)`, with a failure (ragged lists, objects numpy cannot read) as an
+/// InvalidInputError naming `what`.
+pub fn as_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
+    let py = obj.py();
+    numpy(py)?.call_method1("asarray", (obj,)).map_err(|e| {
+        input_error(format!(
+            "{what}: cannot be read as an array ({})",
+            e.value(py)
+        ))
+    })
+}
+
 /// A numeric numpy array (real dtype, any layout) as a C-contiguous float64 array of the
 /// given number of dimensions; lists and tuples are accepted.
 fn float_array<'py>(
@@ -32,12 +44,7 @@ fn float_array<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let py = obj.py();
     let np = numpy(py)?;
-    let arr = np.call_method1("asarray", (obj,)).map_err(|e| {
-        input_error(format!(
-            "{what}: cannot be read as an array ({})",
-            e.value(py)
-        ))
-    })?;
+    let arr = as_array(obj, what)?;
     let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "f" | "i" | "u") {
         let dt = arr.getattr("dtype")?.str()?.to_string();

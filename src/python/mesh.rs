@@ -1,7 +1,7 @@
 //! `Mesh`, `Silhouette`, `silhouette`, `contacts_3d` and the procedural shapes for Python.
 
 use super::contour::PyContour;
-use super::convert::{detach, fixed_rows, floats, matrix, rows, vec2_array};
+use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, vec2_array};
 use super::errors::{input_error, to_pyerr};
 use super::grasp3d::PyContacts3D;
 use super::plan::PyGrasp2D;
@@ -18,12 +18,7 @@ use std::path::PathBuf;
 fn int_rows3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[i64; 3]>> {
     let py = obj.py();
     let np = py.import("numpy")?;
-    let arr = np.call_method1("asarray", (obj,)).map_err(|e| {
-        input_error(format!(
-            "{what}: cannot be read as an array ({})",
-            e.value(py)
-        ))
-    })?;
+    let arr = as_array(obj, what)?;
     let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
     let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u") {
@@ -305,16 +300,7 @@ impl PySilhouette {
 
 /// (N, 2) points, or a single (2,) point.
 fn points_arg(obj: &Bound<'_, PyAny>) -> PyResult<(Vec<[f64; 2]>, bool)> {
-    let py = obj.py();
-    let arr = py
-        .import("numpy")?
-        .call_method1("asarray", (obj,))
-        .map_err(|e| {
-            input_error(format!(
-                "points: cannot be read as an array ({})",
-                e.value(py)
-            ))
-        })?;
+    let arr = as_array(obj, "points")?;
     let nd: usize = arr.getattr("ndim")?.extract()?;
     if nd == 1 {
         let r = rows::<2>(&arr.call_method1("reshape", (1, -1))?, "points")?;

@@ -224,14 +224,7 @@ pub fn plan_2d_batch_py(
     threads: i64,
     errors: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    // checked here so that a negative count is an InvalidInputError, not an OverflowError
-    let threads = usize::try_from(threads)
-        .map_err(|_| super::errors::input_error(format!("threads: must be >= 0, got {threads}")))?;
-    if errors != "raise" && errors != "return" {
-        return Err(super::errors::input_error(format!(
-            "errors: must be 'raise' or 'return', got {errors:?}"
-        )));
-    }
+    let threads = BatchArgs::new(threads, errors)?;
     let opts = PlanOptions {
         min_depth,
         ..Default::default()
@@ -239,23 +232,62 @@ pub fn plan_2d_batch_py(
     let refs: Vec<&crate::contour::Contour> = contours.iter().map(|c| &c.inner).collect();
     let g = &gripper.inner;
     let results = detach(py, || {
-        crate::batch::plan_2d_batch_with_threads(&refs, g, &opts, threads)
+        crate::batch::plan_2d_batch_with_threads(&refs, g, &opts, threads.threads)
     })?;
-    let mut out = Vec::with_capacity(results.len());
-    for (i, r) in results.into_iter().enumerate() {
-        match r {
-            Ok(plan) => out.push(Py::new(py, PyPlan2D::new(py, plan)?)?.into_any()),
-            Err(e) => {
-                let err = super::errors::to_pyerr(e);
-                if errors == "raise" {
-                    let msg = format!("contour {i}: {}", err.value(py));
-                    return Err(PyErr::from_type(err.get_type(py), msg));
+    threads.output(py, results, "contour", |plan| {
+        Ok(Py::new(py, PyPlan2D::new(py, plan)?)?.into_any())
+    })
+}
+
+/// The `threads` and `errors` arguments shared by the batch functions, validated.
+pub(super) struct BatchArgs {
+    pub(super) threads: usize,
+    raise: bool,
+}
+
+impl BatchArgs {
+    /// Checked here so that a negative count is an InvalidInputError, not an OverflowError.
+    pub(super) fn new(threads: i64, errors: &str) -> PyResult<Self> {
+        let threads = usize::try_from(threads).map_err(|_| {
+            super::errors::input_error(format!("threads: must be >= 0, got {threads}"))
+        })?;
+        let raise = match errors {
+            "raise" => true,
+            "return" => false,
+            _ => {
+                return Err(super::errors::input_error(format!(
+                    "errors: must be 'raise' or 'return', got {errors:?}"
+                )))
+            }
+        };
+        Ok(BatchArgs { threads, raise })
+    }
+
+    /// The batch's results as Python objects in input order: `ok` converts a success; a
+    /// failure is raised naming its `what` and index, or (`errors="return"`) put in its slot.
+    pub(super) fn output<T>(
+        &self,
+        py: Python<'_>,
+        results: Vec<crate::error::Result<T>>,
+        what: &str,
+        mut ok: impl FnMut(T) -> PyResult<Py<PyAny>>,
+    ) -> PyResult<Vec<Py<PyAny>>> {
+        let mut out = Vec::with_capacity(results.len());
+        for (i, r) in results.into_iter().enumerate() {
+            match r {
+                Ok(v) => out.push(ok(v)?),
+                Err(e) => {
+                    let err = super::errors::to_pyerr(e);
+                    if self.raise {
+                        let msg = format!("{what} {i}: {}", err.value(py));
+                        return Err(PyErr::from_type(err.get_type(py), msg));
+                    }
+                    out.push(err.into_value(py).into_any());
                 }
-                out.push(err.into_value(py).into_any());
             }
         }
+        Ok(out)
     }
-    Ok(out)
 }
 
 /// The paper's Algorithm 1 (bisection over finger 1's parameter).

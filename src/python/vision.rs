@@ -3,11 +3,12 @@
 //! released.
 
 use super::contour::{PyContour, PyGripper};
-use super::convert::{detach, rows, vec2_array};
+use super::convert::{as_array, detach, rows, vec2_array};
 use super::errors::{input_error, to_pyerr};
-use super::plan::PyPlan2D;
+use super::plan::{BatchArgs, PyPlan2D};
 use crate::contour::Contour;
-use crate::grasp2d::PlanOptions;
+use crate::error::Result as CoreResult;
+use crate::grasp2d::{Plan2D, PlanOptions};
 use crate::spline::{FitOptions, Vec2};
 use crate::vision::{
     grey_levels, objects_from_image, objects_from_mask, plan_image, plan_mask, CameraModel,
@@ -92,12 +93,7 @@ enum Pixels<'py> {
 fn pixels<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Pixels<'py>> {
     let py = obj.py();
     let np = py.import("numpy")?;
-    let arr = np.call_method1("asarray", (obj,)).map_err(|e| {
-        input_error(format!(
-            "{what}: cannot be read as an array ({})",
-            e.value(py)
-        ))
-    })?;
+    let arr = as_array(obj, what)?;
     let nd: usize = arr.getattr("ndim")?.extract()?;
     if nd != 2 {
         let shape = arr.getattr("shape")?.str()?.to_string();
@@ -375,7 +371,7 @@ pub fn plan_image_py(
     max_points: i64,
     min_depth: f64,
 ) -> PyResult<(PyContour, PyPlan2D)> {
-    let opts = VisionArgs {
+    let args = VisionArgs {
         pixel_size,
         origin,
         smoothing,
@@ -383,24 +379,63 @@ pub fn plan_image_py(
         min_area,
         allow_border,
         max_points,
-    }
-    .options()?;
-    let seg = segmentation(threshold, bright_object);
-    let plan_opts = PlanOptions {
-        min_depth,
-        ..PlanOptions::default()
     };
+    let setup = ImagePlanSetup::new(&args, threshold, bright_object, min_depth)?;
     let g = &gripper.inner;
     let px = pixels(image, "image")?;
-    let (contour, plan) = with_view!(px, |v, is_bool| detach(py, || if is_bool {
-        plan_mask(&v, &opts, g, &plan_opts)
-    } else {
-        plan_image(&v, &seg, &opts, g, &plan_opts)
-    }))?;
+    let view = any_view(&px)?;
+    let (contour, plan) = detach(py, || setup.plan(&view, g))?;
     Ok((PyContour { inner: contour }, PyPlan2D::new(py, plan)?))
 }
 
-/// A borrowed view of one image of a batch, by dtype (masks apart: they are planned as masks).
+/// What `plan_image` and `plan_image_batch` plan an image with.
+struct ImagePlanSetup {
+    vision: VisionOptions,
+    segmentation: Segmentation,
+    plan: PlanOptions,
+}
+
+impl ImagePlanSetup {
+    fn new(
+        args: &VisionArgs,
+        threshold: Option<f64>,
+        bright_object: Option<bool>,
+        min_depth: f64,
+    ) -> PyResult<Self> {
+        Ok(ImagePlanSetup {
+            vision: args.options()?,
+            segmentation: segmentation(threshold, bright_object),
+            plan: PlanOptions {
+                min_depth,
+                ..PlanOptions::default()
+            },
+        })
+    }
+
+    /// The largest object of one image (a mask is planned as a mask), fitted and planned.
+    fn plan(
+        &self,
+        view: &AnyView<'_>,
+        g: &crate::gripper::Gripper,
+    ) -> CoreResult<(Contour, Plan2D)> {
+        let (seg, opts, po) = (&self.segmentation, &self.vision, &self.plan);
+        match view {
+            AnyView::Mask(v) => plan_mask(v, opts, g, po),
+            AnyView::U8(v) => plan_image(v, seg, opts, g, po),
+            AnyView::U16(v) => plan_image(v, seg, opts, g, po),
+            AnyView::U32(v) => plan_image(v, seg, opts, g, po),
+            AnyView::U64(v) => plan_image(v, seg, opts, g, po),
+            AnyView::I8(v) => plan_image(v, seg, opts, g, po),
+            AnyView::I16(v) => plan_image(v, seg, opts, g, po),
+            AnyView::I32(v) => plan_image(v, seg, opts, g, po),
+            AnyView::I64(v) => plan_image(v, seg, opts, g, po),
+            AnyView::F32(v) => plan_image(v, seg, opts, g, po),
+            AnyView::F64(v) => plan_image(v, seg, opts, g, po),
+        }
+    }
+}
+
+/// A borrowed view of an image, by dtype (masks apart: they are planned as masks).
 enum AnyView<'a> {
     Mask(ImageView<'a, u8>),
     U8(ImageView<'a, u8>),
@@ -464,14 +499,8 @@ pub fn plan_image_batch_py(
     threads: i64,
     errors: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let threads = usize::try_from(threads)
-        .map_err(|_| input_error(format!("threads: must be >= 0, got {threads}")))?;
-    if errors != "raise" && errors != "return" {
-        return Err(input_error(format!(
-            "errors: must be 'raise' or 'return', got {errors:?}"
-        )));
-    }
-    let opts = VisionArgs {
+    let batch = BatchArgs::new(threads, errors)?;
+    let args = VisionArgs {
         pixel_size,
         origin,
         smoothing,
@@ -479,13 +508,8 @@ pub fn plan_image_batch_py(
         min_area,
         allow_border,
         max_points,
-    }
-    .options()?;
-    let seg = segmentation(threshold, bright_object);
-    let plan_opts = PlanOptions {
-        min_depth,
-        ..PlanOptions::default()
     };
+    let setup = ImagePlanSetup::new(&args, threshold, bright_object, min_depth)?;
     let g = &gripper.inner;
     // read every array first (with the GIL), then plan them all without it
     let mut px = Vec::with_capacity(images.len());
@@ -494,47 +518,21 @@ pub fn plan_image_batch_py(
     }
     let views = px.iter().map(any_view).collect::<PyResult<Vec<_>>>()?;
     let results = detach(py, || {
-        crate::batch::in_pool(threads, || {
+        crate::batch::in_pool(batch.threads, || {
             use rayon::prelude::*;
             views
                 .par_iter()
-                .map(|v| match v {
-                    AnyView::Mask(v) => plan_mask(v, &opts, g, &plan_opts),
-                    AnyView::U8(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::U16(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::U32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::U64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::I8(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::I16(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::I32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::I64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::F32(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                    AnyView::F64(v) => plan_image(v, &seg, &opts, g, &plan_opts),
-                })
+                .map(|v| setup.plan(v, g))
                 .collect::<Vec<_>>()
         })
     })?;
-    let mut out = Vec::with_capacity(results.len());
-    for (i, r) in results.into_iter().enumerate() {
-        match r {
-            Ok((contour, plan)) => {
-                let pair = (
-                    Py::new(py, PyContour { inner: contour })?,
-                    Py::new(py, PyPlan2D::new(py, plan)?)?,
-                );
-                out.push(pair.into_pyobject(py)?.into_any().unbind());
-            }
-            Err(e) => {
-                let err = to_pyerr(e);
-                if errors == "raise" {
-                    let msg = format!("image {i}: {}", err.value(py));
-                    return Err(PyErr::from_type(err.get_type(py), msg));
-                }
-                out.push(err.into_value(py).into_any());
-            }
-        }
-    }
-    Ok(out)
+    batch.output(py, results, "image", |(contour, plan)| {
+        let pair = (
+            Py::new(py, PyContour { inner: contour })?,
+            Py::new(py, PyPlan2D::new(py, plan)?)?,
+        );
+        Ok(pair.into_pyobject(py)?.into_any().unbind())
+    })
 }
 
 /// (threshold, bright_object, background, foreground) chosen for a grey image.

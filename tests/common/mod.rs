@@ -226,3 +226,15 @@ pub fn distance_to_contour(c: &Contour, p: Vec2) -> f64 {
 pub fn wrap_angle(a: f64) -> f64 {
     (a + PI).rem_euclid(TAU) - PI
 }
+
+/// Signed (shoelace) area of a closed polygon.
+pub fn shoelace(p: &[Vec2]) -> f64 {
+    let n = p.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % n]);
+            a.x * b.y - a.y * b.x
+        })
+        .sum::<f64>()
+        / 2.0
+}
