@@ -3,10 +3,14 @@ the fixed 9° schedule (the paper's) and of the adaptive rule, from the same sta
 paper's cone-like mineral and on lumpy and crushed rocks.
 
     python benches/loop_strategies.py [--starts 6] [--out benches/out/loop_strategies.json]
+    python benches/loop_strategies.py --paper      # the paper's runs against a brute-force bottom
+    python benches/loop_strategies.py --stress 6   # random starts on many shapes: stop reasons
 """
 
 import argparse
+import collections
 import json
+import math
 import os
 import statistics
 
@@ -32,11 +36,66 @@ def starts(count, seed=11):
         yield rotation_about(axis, rng.uniform(0.3, 2.5))
 
 
+def paper():
+    """The paper's two runs with both strategies, and the lowest δ of a scan of 401 camera
+    polar angles through the side views (the cone's bottom band)."""
+    from graspar_rs.simulation import camera_start, paper_simulation
+
+    sim = paper_simulation(region_map=False)
+    bottom = math.inf
+    for polar in np.linspace(80.0, 100.0, 401):
+        plan = gr.plan_2d(gr.silhouette(sim.mesh, camera_start(polar, 20.0)).contour(), sim.gripper)
+        if plan.best is not None:
+            bottom = min(bottom, plan.best.delta)
+    print(f"brute-force bottom (401 side views): δ = {bottom:.4f} mm")
+    for strategy, runs in sim.runs.items():
+        for k, res in enumerate(runs):
+            b = res.best
+            print(f"{strategy:9s} start {k + 1}: {res.moves} moves, reason {res.reason}, best δ = {b.delta:.4f} "
+                  f"({(b.delta / bottom - 1) * 100:+.2f} % of the bottom)")
+
+
+def stress(count, seed=123):
+    """Both strategies from random starts on cones, lumpy, crushed and noisy spheres and an
+    ellipsoid, random finger radii: how each run stopped, and the errors of failed views."""
+    rng = np.random.default_rng(seed)
+    objs = [("cone", shapes.mineral_cone(1, 2, 0.2, 96))]
+    objs += [(f"lumpy {s}", shapes.lumpy_sphere(1, 16, 8, 0.4, s)) for s in range(4)]
+    objs += [(f"rock {s}", shapes.rock(1, 48, s)) for s in range(4)]
+    objs += [(f"noisy {s}", shapes.noisy_sphere(1, 8, 0.15, s)) for s in range(2)]
+    objs += [("ellipsoid", shapes.ellipsoid(1, 0.7, 0.5, 12))]
+    reasons, errors, runs = collections.Counter(), [], 0
+    for name, mesh in objs:
+        for k in range(count):
+            r0 = rotation_about(rng.normal(size=3), rng.uniform(0, 3))
+            for strategy in ("fixed", "adaptive"):
+                g = gr.Gripper(3.0, 0.05, float(rng.choice([0.0, 0.05])))
+                runs += 1
+                try:
+                    res = ViewpointLoop(MeshViewSource(mesh), g, strategy=strategy).run(r0)
+                except gr.GraspError as e:  # the first view itself failed
+                    errors.append((name, k, strategy, f"first view: {e}"))
+                    continue
+                reasons[(strategy, res.reason)] += 1
+                if res.error:
+                    errors.append((name, k, strategy, res.error))
+    print(f"{runs} runs: " + ", ".join(f"{s} {r}: {n}" for (s, r), n in sorted(reasons.items())))
+    for e in errors:
+        print("failed:", *e)
+    print(f"{len(errors)} failed views")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--starts", type=int, default=6)
+    ap.add_argument("--paper", action="store_true", help="only the paper's runs against a brute-force bottom")
+    ap.add_argument("--stress", type=int, default=0, metavar="N", help="only the stress runs, N starts per shape")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "loop_strategies.json"))
     args = ap.parse_args()
+    if args.paper:
+        return paper()
+    if args.stress:
+        return stress(args.stress)
     rows = []
     print(f"{'object':16s} {'start':>5s} {'fixed moves':>11s} {'adaptive moves':>14s} {'to match':>8s} {'fixed δ':>9s} {'adaptive δ':>10s} {'fixed':>10s} {'adaptive':>10s}")
     for name, mesh, gripper in objects():
