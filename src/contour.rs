@@ -455,36 +455,40 @@ impl Contour {
     /// across it, so that the arc an offset sweeps around a sharp corner of the contour is
     /// sampled as finely as the rest.
     fn offset_samples(&self, r: f64, n: usize) -> Vec<Vec2> {
-        const MAX_OFFSET_TURN: f64 = 0.05;
-        const MAX_DEPTH: u32 = 6;
-        let at = |x: f64| (self.point(x) - self.normal(x) * r, self.normal(x));
         let mut out = Vec::with_capacity(2 * n);
+        let mut n0 = self.normal(0.0);
         for k in 0..n {
             let (x0, x1) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-            let (p0, n0) = at(x0);
-            out.push(p0);
-            // depth-first subdivision of [x0, x1], emitting interior points in order
-            let mut stack: Vec<(f64, f64, Vec2, u32)> = vec![(x0, x1 % 1.0, n0, 0)];
-            let mut pending: Vec<(f64, f64, Vec2, u32)> = Vec::new();
-            while let Some((a, b, na, depth)) = stack.pop() {
-                let nb = self.normal(b);
-                let turn = na.perp(&nb).atan2(na.dot(&nb)).abs();
-                if turn <= MAX_OFFSET_TURN || depth >= MAX_DEPTH {
-                    continue;
-                }
-                let bb = if b == 0.0 { 1.0 } else { b };
-                let mid = 0.5 * (a + bb);
-                let (pm, nm) = at(mid);
-                // right half first on the stack so the left half is emitted first
-                pending.push((mid, 0.0, pm, depth));
-                stack.push((mid, b, nm, depth + 1));
-                stack.push((a, mid, na, depth + 1));
-            }
-            // the subdivision points, sorted by parameter
-            pending.sort_by(|u, v| u.0.total_cmp(&v.0));
-            out.extend(pending.into_iter().map(|t| t.2));
+            let n1 = self.normal(x1 % 1.0);
+            out.push(self.point(x0) - n0 * r);
+            self.offset_between(r, (x0, n0), (x1, n1), 0, &mut out);
+            n0 = n1;
         }
         out
+    }
+
+    /// The offset points strictly inside `[a, b]` (each end given with its normal), in order:
+    /// the midpoint, with both halves first subdivided the same way, while the normal turns
+    /// by more than `MAX_OFFSET_TURN` across the span, at most `MAX_DEPTH` levels deep.
+    fn offset_between(
+        &self,
+        r: f64,
+        a: (f64, Vec2),
+        b: (f64, Vec2),
+        depth: u32,
+        out: &mut Vec<Vec2>,
+    ) {
+        const MAX_OFFSET_TURN: f64 = 0.05;
+        const MAX_DEPTH: u32 = 6;
+        let turn = a.1.perp(&b.1).atan2(a.1.dot(&b.1)).abs();
+        if turn <= MAX_OFFSET_TURN || depth >= MAX_DEPTH {
+            return;
+        }
+        let mid = 0.5 * (a.0 + b.0);
+        let nm = self.normal(mid);
+        self.offset_between(r, a, (mid, nm), depth + 1, out);
+        out.push(self.point(mid) - nm * r);
+        self.offset_between(r, (mid, nm), b, depth + 1, out);
     }
 }
 
