@@ -54,6 +54,18 @@ pub fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> Result<
     Ok(pool.install(f))
 }
 
+/// `f` of every item, in parallel on `threads` threads (0: all cores), in input order.
+///
+/// # Errors
+/// [`crate::Error::Parameter`] if the thread pool cannot be built.
+pub(crate) fn par_map<I: Sync, R: Send>(
+    threads: usize,
+    items: &[I],
+    f: impl Fn(&I) -> R + Sync + Send,
+) -> Result<Vec<R>> {
+    in_pool(threads, || items.par_iter().map(f).collect())
+}
+
 /// The largest object of every grey image, fitted and planned (as
 /// [`crate::vision::plan_image`]), in parallel on `threads` threads (0: all cores); element
 /// `i` is exactly what the serial call returns for `images[i]`.
@@ -69,11 +81,8 @@ pub fn plan_image_batch<T: Pixel>(
     plan_options: &PlanOptions,
     threads: usize,
 ) -> Result<Vec<Result<(Contour, Plan2D)>>> {
-    in_pool(threads, || {
-        images
-            .par_iter()
-            .map(|im| plan_image(im, segmentation, options, gripper, plan_options))
-            .collect()
+    par_map(threads, images, |im| {
+        plan_image(im, segmentation, options, gripper, plan_options)
     })
 }
 
@@ -88,11 +97,8 @@ pub fn plan_mask_batch<T: Pixel>(
     plan_options: &PlanOptions,
     threads: usize,
 ) -> Result<Vec<Result<(Contour, Plan2D)>>> {
-    in_pool(threads, || {
-        masks
-            .par_iter()
-            .map(|m| plan_mask(m, options, gripper, plan_options))
-            .collect()
+    par_map(threads, masks, |m| {
+        plan_mask(m, options, gripper, plan_options)
     })
 }
 

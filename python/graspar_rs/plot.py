@@ -7,6 +7,7 @@ from typing import Any, Optional
 import numpy as np
 
 from ._core import Contour, Grasp2D, Plan2D
+from .viewpoint import camera_position
 
 __all__ = ["plot_delta_per_view", "plot_landscape", "plot_plan", "plot_region_map", "plot_view_sphere"]
 
@@ -98,8 +99,6 @@ def plot_landscape(plan: Plan2D, ax: Optional[Any] = None, *, title: Optional[st
 
 
 def _camera_path(result: Any) -> np.ndarray:
-    from .viewpoint import camera_position
-
     return np.array([camera_position(v.rotation) for v in result.views if v.rotation is not None])
 
 
@@ -124,8 +123,6 @@ def plot_view_sphere(results: Any, ax: Optional[Any] = None, *, labels: Optional
         ax.scatter(*path[0], color=color, marker="s", s=40)
         best = res.best
         if best is not None and best.rotation is not None:
-            from .viewpoint import camera_position
-
             ax.scatter(*camera_position(best.rotation), color=color, marker="*", s=160, edgecolor="k")
     ax.set_xlabel("x")
     ax.set_ylabel("y")

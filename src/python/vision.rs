@@ -518,13 +518,7 @@ pub fn plan_image_batch_py(
     }
     let views = px.iter().map(any_view).collect::<PyResult<Vec<_>>>()?;
     let results = detach(py, || {
-        crate::batch::in_pool(batch.threads, || {
-            use rayon::prelude::*;
-            views
-                .par_iter()
-                .map(|v| setup.plan(v, g))
-                .collect::<Vec<_>>()
-        })
+        crate::batch::par_map(batch.threads, &views, |v| setup.plan(v, g))
     })?;
     batch.output(py, results, "image", |(contour, plan)| {
         let pair = (
