@@ -474,8 +474,13 @@ impl Tracer<'_> {
         let mut period: Option<usize> = None;
         let mut h = self.h_max;
         let mut local_steps = 0usize;
-        // crossings met so far: (plane, seed, labelling shift) -> node index
-        let mut met: Vec<((usize, usize, usize), usize)> = Vec::new();
+        // the direction in which the walk leaves the start's plane
+        let start_dir = t0[0] >= 0.0;
+        // crossings met so far: (plane, seed, labelling shift, direction) -> node index. The
+        // direction matters: where a branch folds back near a plane, the walk crosses it twice
+        // in opposite directions and Newton may settle on the same seed both times; that is
+        // not a return to an earlier point of the walk.
+        let mut met: Vec<((usize, usize, usize, bool), usize)> = Vec::new();
         loop {
             self.steps_total += 1;
             local_steps += 1;
@@ -486,7 +491,7 @@ impl Tracer<'_> {
                 ));
             }
             let cur = nodes[nodes.len() - 1];
-            if cur.delta < DELTA_FLOOR && local_steps > 1 {
+            if cur.delta < DELTA_FLOOR && nodes.len() > 1 {
                 return Ok((nodes, End::Floor, period));
             }
             // a triangle's vertices move at most a fraction of its size per step: small
@@ -554,9 +559,12 @@ impl Tracer<'_> {
                         continue;
                     };
                     self.seeds[plane][idx].1 = true;
-                    let is_start = plane == k0 && idx == s0;
+                    let dir = node.x[j] > cur.x[j];
+                    let is_start = plane == k0 && idx == s0 && dir == start_dir;
                     if is_start && shift == 0 {
-                        if local_steps > 2 {
+                        // only once the walk has left the start: the seed lies on its own
+                        // plane, and rounding may count its first step as a crossing
+                        if nodes.len() > 2 {
                             // back at the start: close the loop exactly there, with the start
                             // node's data (whole turns of the parameters added)
                             nodes.push(closing_node(&nodes[0], &z, cur.theta));
@@ -564,7 +572,7 @@ impl Tracer<'_> {
                         }
                         continue;
                     }
-                    let key = (plane, idx, shift);
+                    let key = (plane, idx, shift, dir);
                     if let Some(&(_, at)) = met.iter().find(|(k, _)| *k == key) {
                         return Ok((nodes, End::Cycle(at), period));
                     }
@@ -577,7 +585,7 @@ impl Tracer<'_> {
             // Closure by proximity, should the crossing be missed (a fold of the branch on
             // the start plane, or Newton settling on a neighbouring solution there): the
             // step's chord passes the start point, travelling the same way.
-            if local_steps > 16 {
+            if nodes.len() > 16 {
                 let off = [0, 1, 2].map(|k| (cur.x[k] - x0[k]).round());
                 let a = [0, 1, 2].map(|k| cur.x[k] - off[k]);
                 let d = [0, 1, 2].map(|k| node.x[k] - cur.x[k]);
