@@ -3,7 +3,7 @@
 //! Kept as written for reproduction and comparison; [`super::plan_2d`] is the planner.
 
 use super::escape::translational_escape;
-use super::inscribed::{Manifold, SeedFinder, X3};
+use super::inscribed::{wrap_half, Manifold, SeedFinder, X3};
 use super::landscape::Frame;
 use super::tangent_lines::min_triangle_on_lines;
 use super::triangle::{theta_of, wrap_pi};
@@ -41,7 +41,8 @@ fn finger_direction(m: &Manifold<'_>, finder: &mut SeedFinder, x1: f64) -> Optio
 /// finger 1; for each change of FD from +1 to −1 (finger 1 pushed toward the same point from
 /// both sides), bisect to width `eps`; the first bottom that passes TE (no translational
 /// escape) is returned, else the last trap found, else `None` (FD never changes sign, e.g.
-/// on a circle). `basin` and `depth` of the result are NaN: the bisection does not know them.
+/// on a circle). A bracket whose ends hold different triangles (the first counter-clockwise
+/// triangle jumps there, so FD flips without a bottom) is skipped. `basin` and `depth` of the result are NaN: the bisection does not know them.
 ///
 /// # Errors
 /// [`Error::Parameter`] for `eps` not in (0, 0.1); errors of the offset contour.
@@ -73,7 +74,8 @@ pub fn algorithm1(contour: &Contour, gripper: &Gripper, eps: f64) -> Result<Opti
             continue;
         }
         let (mut a, mut b) = (xs[i], xs[i] + 1.0 / k as f64);
-        let mut last = None;
+        // the triangles at both ends of the bracket
+        let (mut ta, mut tb) = (fd[i].map(|f| f.1), fd[j].map(|f| f.1));
         let cap = 200;
         let mut it = 0;
         while b - a > eps {
@@ -84,19 +86,29 @@ pub fn algorithm1(contour: &Contour, gripper: &Gripper, eps: f64) -> Result<Opti
             let mid = 0.5 * (a + b);
             match finger_direction(&m, &mut finder, mid) {
                 Some((s, x)) => {
-                    last = Some(x);
                     if s > 0 {
                         a = mid;
+                        ta = Some(x);
                     } else {
                         b = mid;
+                        tb = Some(x);
                     }
                 }
                 None => break,
             }
         }
-        let Some(x) = last.or(fd[i].map(|f| f.1)) else {
+        let (Some(xa), Some(xb)) = (ta, tb) else {
             continue;
         };
+        // FD also flips where the first counter-clockwise triangle jumps to another part of
+        // the manifold (the paper assumes one triangle per x): such a bracket holds no bottom
+        let jump = (0..3)
+            .map(|q| wrap_half(xa[q] - xb[q]).abs())
+            .fold(0.0f64, f64::max);
+        if jump > 1e-3 + 100.0 * (b - a) {
+            continue;
+        }
+        let x = xa;
         let normals = x.map(|v| work.normal(v));
         let g = frame.grasp(x, nan, f64::NAN, 0, gripper)?;
         if !translational_escape(&normals)? {

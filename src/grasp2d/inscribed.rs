@@ -473,7 +473,6 @@ impl Tracer<'_> {
         let mut nodes = vec![make_node(&self.m, x0, t0, None)];
         let mut period: Option<usize> = None;
         let mut h = self.h_max;
-        let mut local_steps = 0usize;
         // the direction in which the walk leaves the start's plane
         let start_dir = t0[0] >= 0.0;
         // crossings met so far: (plane, seed, labelling shift, direction) -> node index. The
@@ -483,7 +482,6 @@ impl Tracer<'_> {
         let mut met: Vec<((usize, usize, usize, bool), usize)> = Vec::new();
         loop {
             self.steps_total += 1;
-            local_steps += 1;
             if self.steps_total > self.max_steps {
                 return Err(Error::iteration_limit(
                     "inscribed-triangle continuation",
@@ -504,6 +502,14 @@ impl Tracer<'_> {
                 .m
                 .correct(&mut y, &cur.t, &xp, 8)
                 .and_then(|(iters, e)| {
+                    // The corrector moves across the tangent: on a smooth stretch that the
+                    // angle test below admits it moves a small fraction of the step. A larger
+                    // correction means it settled on another branch passing close by (near a
+                    // singular point of the manifold); a shorter step stays on this one.
+                    let off = (0..3).map(|k| (y[k] - xp[k]).powi(2)).sum::<f64>().sqrt();
+                    if off > 0.25 * h {
+                        return None;
+                    }
                     let mut tn = Manifold::tangent(&e)?;
                     let dot = tn[0] * cur.t[0] + tn[1] * cur.t[1] + tn[2] * cur.t[2];
                     if dot < 0.0 {
@@ -533,6 +539,10 @@ impl Tracer<'_> {
                 continue;
             };
             // seed-plane crossings of each coordinate
+            let len = (0..3)
+                .map(|k| (node.x[k] - cur.x[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
             for j in 0..3 {
                 let (qa, qb) = (self.plane_index(cur.x[j]), self.plane_index(node.x[j]));
                 if qa == qb {
@@ -544,7 +554,18 @@ impl Tracer<'_> {
                     let f = (tau - cur.x[j]) / (node.x[j] - cur.x[j]);
                     let mut z = [0, 1, 2].map(|k| cur.x[k] + f * (node.x[k] - cur.x[k]));
                     z[j] = tau;
+                    let on_chord = z;
                     if !self.m.solve_fixed(&mut z, j) {
+                        continue;
+                    }
+                    // Newton must settle on the crossing this step made, not on a solution
+                    // of the plane nearby (where the branch runs almost along the plane it
+                    // may wiggle across it several times): only then is the crossing
+                    // matched to a seed, marks it and can close the loop.
+                    let moved = (0..3)
+                        .map(|k| (z[k] - on_chord[k]).abs())
+                        .fold(0.0f64, f64::max);
+                    if moved > 0.3 * len {
                         continue;
                     }
                     // relabel so the crossing coordinate is x1: j=0 → id, j=2 → σ, j=1 → σ²
@@ -608,6 +629,56 @@ impl Tracer<'_> {
             }
         }
     }
+}
+
+/// The nodes of a walk that did not close, in reverse order of travel (tangents and slopes
+/// turned round).
+fn reversed(nodes: Vec<Node>) -> Vec<Node> {
+    nodes
+        .into_iter()
+        .rev()
+        .map(|n| Node {
+            t: n.t.map(|v| -v),
+            slope: -n.slope,
+            ..n
+        })
+        .collect()
+}
+
+/// The stretch of the start's branch that a walk which did not close travelled: all of it
+/// when it ended at the floor; up to where it entered the loop it then circled, when it
+/// left the branch (that loop is a branch of its own, added unless already traced).
+fn open_part(
+    mut nodes: Vec<Node>,
+    end: End,
+    m: &Manifold<'_>,
+    branches: &mut Vec<Branch>,
+) -> Vec<Node> {
+    if let End::Cycle(at) = end {
+        let mut cycle: Vec<Node> = nodes[at..].to_vec();
+        let (first, last) = (cycle[0], cycle[cycle.len() - 1]);
+        cycle.push(closing_node(&first, &last.x, last.theta));
+        let reach = cycle
+            .windows(2)
+            .map(|w| {
+                (0..3)
+                    .map(|k| (w[1].x[k] - w[0].x[k]).abs())
+                    .fold(0.0f64, f64::max)
+            })
+            .fold(0.0f64, f64::max);
+        if !branches
+            .iter()
+            .any(|b| on_branch(m, b, &first.x, 4.0 * reach))
+        {
+            branches.push(Branch {
+                nodes: cycle,
+                period: None,
+                closed: true,
+            });
+        }
+        nodes.truncate(at + 1);
+    }
+    nodes
 }
 
 /// Whether labelled point `x` (in any labelling) lies on the traced branch: Newton from the
@@ -702,43 +773,38 @@ pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<B
                 t = t.map(|v| -v);
             }
             let (nodes, end, period) = tr.walk((k0, s0), t)?;
-            let branch = match end {
-                End::Closed => Branch {
+            if let End::Closed = end {
+                branches.push(Branch {
                     nodes,
                     period,
                     closed: true,
-                },
-                End::Cycle(at) => {
-                    let mut cycle: Vec<Node> = nodes[at..].to_vec();
-                    let (first, last) = (cycle[0], cycle[cycle.len() - 1]);
-                    cycle.push(closing_node(&first, &last.x, last.theta));
-                    Branch {
-                        nodes: cycle,
-                        period: None,
-                        closed: true,
-                    }
-                }
-                End::Floor => {
-                    // an open branch: walk the other way from the seed too
-                    let (back, _, _) = tr.walk((k0, s0), t.map(|v| -v))?;
-                    let mut all: Vec<Node> = back
-                        .into_iter()
-                        .rev()
-                        .map(|n| Node {
-                            t: n.t.map(|v| -v),
-                            slope: -n.slope,
-                            ..n
-                        })
-                        .collect();
-                    all.extend(nodes.into_iter().skip(1));
-                    Branch {
-                        nodes: all,
-                        period: None,
-                        closed: false,
-                    }
-                }
-            };
-            branches.push(branch);
+                });
+                continue;
+            }
+            // The walk did not come back to the start: the branch shrank below the floor, or
+            // the walk left it where another branch passes close by and circled that one. Walk
+            // the other way from the seed too; what lies between the two ends is an open
+            // stretch of the start's branch (a stretch, not the whole loop, when the walk
+            // left it: its bowls are found, the few triangles beyond the junction are not).
+            let forward = open_part(nodes, end, &tr.m, &mut branches);
+            let (back, end_back, _) = tr.walk((k0, s0), t.map(|v| -v))?;
+            if let End::Closed = end_back {
+                // the start's branch is a closed loop, traced whole the other way round
+                branches.push(Branch {
+                    nodes: reversed(back),
+                    // the thirds of a self-relabelling loop are counted from the other end
+                    period: None,
+                    closed: true,
+                });
+                continue;
+            }
+            let mut all = reversed(open_part(back, end_back, &tr.m, &mut branches));
+            all.extend(forward.into_iter().skip(1));
+            branches.push(Branch {
+                nodes: all,
+                period: None,
+                closed: false,
+            });
         }
     }
     Ok(branches)

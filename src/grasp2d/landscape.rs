@@ -287,7 +287,9 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64) -> Vec<(X3, (f64, f64), f64)> 
     }
     let mut ext = extrema(nodes);
     let cyclic = br.closed;
-    prune(&mut ext, 0.5 * tol, cyclic);
+    // Every extremum is refined before any is pruned: the coarse value of an extremum is
+    // that of a node next to it, and the two extrema of a shallow bowl that falls between
+    // three nodes share the middle node's value, so they would cancel however deep it is.
     for e in &mut ext {
         if let Some((x, v)) = refine(m, &nodes[e.seg], &nodes[e.seg + 1]) {
             // a refined extremum is never shallower than its coarse value
