@@ -15,7 +15,7 @@ pub use algorithm1::algorithm1;
 pub use escape::{largest_gap, translational_escape};
 pub use landscape::{plan_2d, plan_2d_with};
 pub use tangent_lines::{concurrency, min_triangle_on_lines, LineTriangle};
-pub use triangle::{finger_positions, FINGER_ANGLES, THETA_PERIOD};
+pub use triangle::{finger_positions, FINGER_ANGLES, THETA_PERIOD, THETA_WRAP_TOL};
 
 use crate::spline::Vec2;
 

@@ -10,6 +10,9 @@ pub const FINGER_ANGLES: [f64; 3] = [PI, FRAC_PI_3, -FRAC_PI_3];
 /// Period of θ: the fingers are identical, so θ and θ + 2π/3 are the same grasp.
 pub const THETA_PERIOD: f64 = 2.0 * FRAC_PI_3;
 
+/// Orientations this close below the period are reported as 0 (see [`canonical_shift`]).
+pub const THETA_WRAP_TOL: f64 = 1e-9;
+
 /// Unit radial direction of finger `i` at orientation θ.
 #[inline]
 pub fn finger_dir(theta: f64, i: usize) -> Vec2 {
@@ -44,17 +47,21 @@ pub fn theta_of(p: &[Vec2; 3]) -> f64 {
 /// Number `k ∈ {0, 1, 2}` of relabelling steps σ that bring θ into `[0, 2π/3)`, where one
 /// step σ (new finger 1 = old finger 3, new 2 = old 1, new 3 = old 2) adds 2π/3 to θ.
 /// Returns `(k, canonical θ)`.
+///
+/// θ within [`THETA_WRAP_TOL`] of the wrap is reported as exactly 0: below 2π/3 with the next
+/// labelling, so a grasp at the wrap gets the same θ and finger order whatever the last bits
+/// of its arithmetic.
 #[inline]
 pub fn canonical_shift(theta: f64) -> (usize, f64) {
     let t = theta.rem_euclid(TAU);
     // θ = q·(2π/3) + c with c ∈ [0, 2π/3); θ + k·2π/3 ≡ c needs k ≡ −q (mod 3)
     let mut q = ((t / THETA_PERIOD).floor() as i64).clamp(0, 2);
     let mut c = t - q as f64 * THETA_PERIOD;
-    if c >= THETA_PERIOD {
-        c -= THETA_PERIOD;
+    if c >= THETA_PERIOD - THETA_WRAP_TOL {
+        c = (c - THETA_PERIOD).max(0.0);
         q += 1;
     }
-    if c < 0.0 {
+    if c < THETA_WRAP_TOL {
         c = 0.0;
     }
     let k = ((3 - q.rem_euclid(3)) % 3) as usize;
@@ -103,6 +110,24 @@ mod tests {
                 assert!((g[i] - q[i]).norm() < 1e-12, "θ = {th}");
             }
         }
+    }
+
+    #[test]
+    fn theta_just_below_the_period_is_zero_with_the_next_labelling() {
+        for eps in [0.0, 1e-16, 3e-14, 1e-12, 0.9e-9] {
+            for lap in 0..3 {
+                let th = (lap + 1) as f64 * THETA_PERIOD - eps;
+                let f = finger_positions(Vec2::new(0.3, -0.2), th, 1.0);
+                let (k, c) = canonical_shift(theta_of(&f));
+                assert_eq!(c, 0.0, "θ = {th}, eps = {eps}, k = {k}");
+                let g = relabel(f, k);
+                // finger 1 is the one at angle π from the centre, as at θ = 0
+                assert!((g[0] - Vec2::new(-0.7, -0.2)).norm() < 1e-8, "θ = {th}");
+            }
+        }
+        // just outside the window θ stays as it is
+        let (_, c) = canonical_shift(THETA_PERIOD - 2e-9);
+        assert!((c - (THETA_PERIOD - 2e-9)).abs() < 1e-15);
     }
 
     #[test]

@@ -240,3 +240,16 @@ def test_basins_of_neighbouring_bowls_meet():
     a = min(plan.grasps, key=lambda g: abs(g.delta - 0.651598606))
     b = min(plan.grasps, key=lambda g: abs(g.delta - 0.651530346))
     assert abs(a.basin[1] - b.basin[0]) < 1e-6 or abs(b.basin[1] - a.basin[0]) < 1e-6
+
+
+def test_theta_at_the_wrap_is_zero_with_finger_1_on_the_left():
+    # the README's first snippet: a grasp symmetric about the x axis, θ = 0 up to rounding
+    t = np.linspace(0, 2 * np.pi, 256, endpoint=False)
+    outline = np.c_[30 * np.cos(t) + 5 * np.cos(2 * t), 22 * np.sin(t)]
+    for flip in (False, True):
+        pts = outline[::-1] if flip else outline
+        g = gr.plan_2d(gr.Contour.from_points(pts), gr.Gripper(45.0, 8.0, 2.0)).best
+        assert g.theta == 0.0
+        # F1 at angle π from the centre, F2 above, F3 below
+        assert g.contacts[0, 0] < g.center[0]
+        assert g.contacts[1, 1] > 0 > g.contacts[2, 1]
