@@ -315,6 +315,11 @@ impl Contour {
         self.centroid
     }
 
+    /// Centroid of the enclosed area (the object's centre of mass for a uniform lamina).
+    pub fn area_centroid(&self) -> Vec2 {
+        self.spline.area_centroid()
+    }
+
     /// Point at parameter `x` (taken modulo 1).
     #[inline]
     pub fn point(&self, x: f64) -> Vec2 {

@@ -56,7 +56,7 @@ pub use error::{Error, ErrorCategory, Result};
 pub use grasp2d::{
     algorithm1, concurrency, finger_positions, largest_gap, min_triangle_on_lines, plan_2d,
     plan_2d_with, translational_escape, Grasp2D, GraspKind, Landscape, LineTriangle, Plan2D,
-    PlanOptions,
+    PlanOptions, THETA_PERIOD,
 };
 pub use grasp3d::Contacts3D;
 pub use grasp3d::{

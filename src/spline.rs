@@ -224,6 +224,41 @@ impl PeriodicSpline {
         0.5 * total
     }
 
+    /// Centroid of the enclosed region (the area centroid, not the control points' mean),
+    /// exact: `x² y'` and `y² x'` are polynomials of degree 8 on each span, which 5-point
+    /// Gauss–Legendre integrates exactly (Green's theorem: `A c = ½ ∮ (x² dy, −y² dx)`).
+    pub fn area_centroid(&self) -> Vec2 {
+        const NODES: [f64; 5] = [
+            -0.906_179_845_938_664,
+            -0.538_469_310_105_683,
+            0.0,
+            0.538_469_310_105_683,
+            0.906_179_845_938_664,
+        ];
+        const WEIGHTS: [f64; 5] = [
+            0.236_926_885_056_189,
+            0.478_628_670_499_366,
+            0.568_888_888_888_889,
+            0.478_628_670_499_366,
+            0.236_926_885_056_189,
+        ];
+        let m = self.ctrl.len();
+        let centre = self.ctrl.iter().fold(Vec2::zeros(), |a, c| a + c) / m as f64;
+        let (mut area, mut mx, mut my) = (0.0, 0.0, 0.0);
+        for i in 0..m {
+            for (n, w) in NODES.iter().zip(WEIGHTS.iter()) {
+                let u = 0.5 * (n + 1.0);
+                let p = self.blend(i, &basis(u)) - centre;
+                let d = self.blend(i, &basis_d1(u));
+                area += 0.5 * w * (p.x * d.y - p.y * d.x);
+                mx += 0.5 * w * p.x * p.x * d.y;
+                my -= 0.5 * w * p.y * p.y * d.x;
+            }
+        }
+        // `area` holds ∮ (x dy − y dx) = 2A, `mx` ∮ x² dy and `my` −∮ y² dx
+        centre + Vec2::new(mx, my) / area
+    }
+
     /// The spline with reversed direction: `C_rev(x) = C(-x)`.
     pub fn reversed(&self) -> Self {
         // With the index convention of `blend`, reversing the control sequence maps the point
@@ -870,6 +905,38 @@ mod tests {
         let (e0, e3) = (err(0), err(3));
         assert!(e3 < 0.5 * e0, "{e0} -> {e3}");
         assert!(e3 < 5e-3, "{e3}");
+    }
+
+    #[test]
+    fn area_centroid_matches_the_polygon_formula() {
+        // an egg shifted away from the origin, against the shoelace centroid of a dense
+        // sampling of the same spline
+        let ctrl: Vec<Vec2> = (0..24)
+            .map(|k| {
+                let t = k as f64 / 24.0 * std::f64::consts::TAU;
+                Vec2::new(
+                    5.0 + 2.0 * t.cos() + 0.6 * (2.0 * t).cos(),
+                    -3.0 + 1.2 * t.sin(),
+                )
+            })
+            .collect();
+        let s = PeriodicSpline::new(ctrl).unwrap();
+        let n = 20_000;
+        let p: Vec<Vec2> = (0..n).map(|k| s.point(k as f64 / n as f64)).collect();
+        let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            let (q, r) = (p[i], p[(i + 1) % n]);
+            let c = q.x * r.y - r.x * q.y;
+            a += c;
+            cx += (q.x + r.x) * c;
+            cy += (q.y + r.y) * c;
+        }
+        let want = Vec2::new(cx / (3.0 * a), cy / (3.0 * a));
+        let got = s.area_centroid();
+        assert!((got - want).norm() < 1e-7, "{got} vs {want}");
+        // the control points' mean is elsewhere: the test can tell them apart
+        let mean = s.control_points().iter().fold(Vec2::zeros(), |a, c| a + c) / 24.0;
+        assert!((mean - want).norm() > 1e-3);
     }
 
     #[test]

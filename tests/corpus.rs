@@ -483,9 +483,12 @@ fn corpus() -> Vec<Case> {
     // plan_2d
     let un = Gripper::unlimited();
     k.valid(
-        "plan circle: no bowl",
+        "plan circle: one grasp, orientation free",
         plan_ok(circle(200, 1.0, [0.0, 0.0]), un, |p| {
-            p.grasps.is_empty() && p.best().is_none()
+            p.grasps.len() == 1
+                && p.best().is_some_and(|g| {
+                    g.orientation_free() && (g.delta - 1.0).abs() < 1e-6 && g.depth == 0.0
+                })
         }),
     );
     k.valid(

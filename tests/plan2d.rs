@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use graspar_rs::{
     algorithm1, plan_2d, plan_2d_with, Contour, FitOptions, Grasp2D, GraspKind, Gripper,
-    PlanOptions, Vec2,
+    PlanOptions, Vec2, THETA_PERIOD,
 };
 use nalgebra::Matrix3;
 use std::f64::consts::{FRAC_PI_3, PI, TAU};
@@ -123,22 +123,32 @@ fn check_grasp(c: &Contour, g: &Grasp2D, name: &str) {
 }
 
 #[test]
-fn circle_has_no_strict_bowl() {
+fn circle_has_one_grasp_at_every_orientation() {
     for r in [0.5, 3.0] {
         let c = circle(r).contour(256);
         let plan = plan_2d(&c, &unlimited()).unwrap();
-        assert!(
-            plan.grasps.is_empty(),
-            "circle r={r}: {} grasps",
-            plan.grasps.len()
-        );
-        assert!(plan.best().is_none());
         assert!(!plan.landscape.delta.is_empty());
         for d in &plan.landscape.delta {
             assert!(
                 (d - r).abs() < 1e-6 * r,
                 "δ = {d} on a circle of radius {r}"
             );
+        }
+        // no strict bowl, but a grasp: δ = r, the contact normals meet at the centre, and
+        // every orientation is as good
+        assert_eq!(plan.grasps.len(), 1, "circle r={r}");
+        let g = plan.best().expect("a circle is graspable");
+        assert!((g.delta - r).abs() < 1e-6 * r);
+        assert!(g.orientation_free());
+        assert!((g.theta_range_width() - THETA_PERIOD).abs() < 1e-12);
+        assert_eq!(g.depth, 0.0);
+        assert_eq!(g.kind, GraspKind::Feasible);
+        assert!(g.holds_centroid);
+        assert!(g.center.norm() < 1e-6 * r);
+        for (p, n) in g.contacts.iter().zip(&g.normals) {
+            // the inward normal points at the centre
+            // (to the fit's precision: 256 points of the circle)
+            assert!((n + p / p.norm()).norm() < 1e-5, "normal {n} at {p}");
         }
     }
 }
@@ -556,13 +566,22 @@ fn gripper_limits_and_ranking() {
     let c = fourier_blob(11, 0.45).contour(300);
     let all = plan_2d(&c, &unlimited()).unwrap();
     assert!(all.grasps.len() >= 2);
-    // ranking: usable first, then by basin width within the class
+    // ranking: usable first, then grasps holding the centroid, then by quality
     let class = |g: &Grasp2D| (g.kind == GraspKind::Trap) as u8 * 2 + (!g.within_limits) as u8;
     for w in all.grasps.windows(2) {
         assert!(class(&w[0]) <= class(&w[1]));
         if class(&w[0]) == class(&w[1]) {
-            assert!(w[0].basin_width() >= w[1].basin_width() - 1e-15);
+            assert!(w[0].holds_centroid >= w[1].holds_centroid);
+            if w[0].holds_centroid == w[1].holds_centroid {
+                assert!(w[0].quality >= w[1].quality);
+            }
         }
+    }
+    // quality as documented, from the grasp's own basin, depth and δ
+    for g in &all.grasps {
+        let share = (g.basin_width() / THETA_PERIOD).min(1.0);
+        let want = share * g.depth / (g.depth + 0.01 * g.delta);
+        assert!((g.quality - want).abs() < 1e-12, "{} vs {want}", g.quality);
     }
     // limits that exclude the smallest feasible δ
     let feasible: Vec<f64> = all

@@ -4,7 +4,7 @@
 
 use super::escape::translational_escape;
 use super::inscribed::{wrap_half, Manifold, SeedFinder, X3};
-use super::landscape::Frame;
+use super::landscape::{Bowl, Frame};
 use super::tangent_lines::min_triangle_on_lines;
 use super::triangle::{theta_of, wrap_pi};
 use super::Grasp2D;
@@ -42,7 +42,8 @@ fn finger_direction(m: &Manifold<'_>, finder: &mut SeedFinder, x1: f64) -> Optio
 /// both sides), bisect to width `eps`; the first bottom that passes TE (no translational
 /// escape) is returned, else the last trap found, else `None` (FD never changes sign, e.g.
 /// on a circle). A bracket whose ends hold different triangles (the first counter-clockwise
-/// triangle jumps there, so FD flips without a bottom) is skipped. `basin` and `depth` of the result are NaN: the bisection does not know them.
+/// triangle jumps there, so FD flips without a bottom) is skipped. `basin`, `depth` and
+/// `theta_range` of the result are NaN and its `quality` 0: the bisection does not know them.
 ///
 /// # Errors
 /// [`Error::Parameter`] for `eps` not in (0, 0.1); errors of the offset contour.
@@ -110,7 +111,13 @@ pub fn algorithm1(contour: &Contour, gripper: &Gripper, eps: f64) -> Result<Opti
         }
         let x = xa;
         let normals = x.map(|v| work.normal(v));
-        let g = frame.grasp(x, nan, f64::NAN, 0, gripper)?;
+        let bowl = Bowl {
+            x,
+            basin: nan,
+            range: nan,
+            depth: f64::NAN,
+        };
+        let g = frame.grasp(&bowl, 0, gripper)?;
         if !translational_escape(&normals)? {
             return Ok(Some(g));
         }

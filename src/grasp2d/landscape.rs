@@ -5,7 +5,7 @@ use super::inscribed::{
     relabel_x, trace_branches, wrap_half, Branch, Manifold, Node, TraceOptions, X3,
 };
 use super::tangent_lines::concurrency;
-use super::triangle::{canonical_shift, theta_of, wrap_pi};
+use super::triangle::{canonical_shift, theta_of, wrap_pi, THETA_PERIOD};
 use super::{Grasp2D, GraspKind, Landscape, Plan2D, PlanOptions};
 use crate::contour::Contour;
 use crate::error::{Error, Result};
@@ -18,6 +18,8 @@ use std::borrow::Cow;
 pub(super) struct Frame<'a> {
     pub centre: Vec2,
     pub size: f64,
+    /// The contour's area centroid, normalised.
+    pub area_centroid: Vec2,
     pub norm: Contour,
     pub work: Cow<'a, Contour>,
     pub offset: bool,
@@ -37,6 +39,7 @@ impl Frame<'static> {
         Ok(Frame {
             centre,
             size,
+            area_centroid: (contour.area_centroid() - centre) / size,
             norm,
             work,
             offset,
@@ -45,17 +48,15 @@ impl Frame<'static> {
 }
 
 impl Frame<'_> {
-    /// Builds the grasp for labelled point `x` of the work contour's manifold (any labelling:
-    /// it is brought to θ ∈ [0, 2π/3) here). `basin` holds the offsets of the basin's ends
-    /// from the bottom's θ.
-    pub(super) fn grasp(
-        &self,
-        x: X3,
-        basin: (f64, f64),
-        depth: f64,
-        branch: usize,
-        gripper: &Gripper,
-    ) -> Result<Grasp2D> {
+    /// Builds the grasp for labelled point `bowl.x` of the work contour's manifold (any
+    /// labelling: it is brought to θ ∈ [0, 2π/3) here).
+    pub(super) fn grasp(&self, bowl: &Bowl, branch: usize, gripper: &Gripper) -> Result<Grasp2D> {
+        let Bowl {
+            x,
+            basin,
+            range,
+            depth,
+        } = *bowl;
         let w = self.work.as_ref();
         let p_raw = x.map(|v| w.point(v));
         let th_raw = theta_of(&p_raw);
@@ -80,6 +81,12 @@ impl Frame<'_> {
         let conc = concurrency(&contacts_n, &normals, c, delta_n);
         let to_user = |p: Vec2| self.centre + p * self.size;
         let delta = delta_n * self.size;
+        let holds_centroid = triangle_contains(&contacts_n, self.area_centroid);
+        let quality = if depth > 0.0 {
+            (basin.1 - basin.0).min(THETA_PERIOD) / THETA_PERIOD * depth / (depth + 0.01 * delta_n)
+        } else {
+            0.0
+        };
         Ok(Grasp2D {
             center: to_user(c),
             theta,
@@ -99,8 +106,28 @@ impl Frame<'_> {
             depth: depth * self.size,
             within_limits: gripper.admits(delta),
             branch,
+            theta_range: (theta + range.0, theta + range.1),
+            holds_centroid,
+            quality,
         })
     }
+}
+
+/// Whether point `q` lies in the (closed) triangle `p`, in either orientation.
+fn triangle_contains(p: &[Vec2; 3], q: Vec2) -> bool {
+    let side = |a: Vec2, b: Vec2| (b - a).perp(&(q - a));
+    let s = [side(p[0], p[1]), side(p[1], p[2]), side(p[2], p[0])];
+    s.iter().all(|&v| v >= 0.0) || s.iter().all(|&v| v <= 0.0)
+}
+
+/// One bowl of a branch: the bottom `x`, and as offsets from the bottom's θ its basin and
+/// the range of equally good orientations; its depth (normalised units).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Bowl {
+    pub x: X3,
+    pub basin: (f64, f64),
+    pub range: (f64, f64),
+    pub depth: f64,
 }
 
 /// An extremum of δ along a branch, between nodes `seg` and `seg + 1`.
@@ -278,8 +305,83 @@ fn extrema(nodes: &[Node]) -> Vec<Extremum> {
     out
 }
 
-/// Bowls of one branch: `(bottom, basin as offsets from the bottom's θ, depth)`.
-fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64) -> Vec<(X3, (f64, f64), f64)> {
+/// Offsets from the bottom's θ of the range of equally good orientations: from the bottom
+/// (node segment `seg`, raw θ `th_b`, radius `d_b`) along the branch both ways until δ
+/// exceeds `level`, the crossing interpolated between nodes. A range that goes round the
+/// whole loop, or reaches a period, is the whole period.
+fn equal_range(
+    nodes: &[Node],
+    cyclic: bool,
+    seg: usize,
+    th_b: f64,
+    d_b: f64,
+    level: f64,
+) -> (f64, f64) {
+    let n = nodes.len();
+    let last = n - 1;
+    let turn = if cyclic {
+        nodes[last].theta - nodes[0].theta
+    } else {
+        0.0
+    };
+    // node at a virtual index (whole laps of a closed loop add its θ turn)
+    let at = |v: isize| -> Option<(f64, f64)> {
+        if cyclic {
+            let k = v.rem_euclid(last as isize) as usize;
+            let laps = v.div_euclid(last as isize) as f64;
+            Some((nodes[k].theta + laps * turn, nodes[k].delta))
+        } else if (0..n as isize).contains(&v) {
+            Some((nodes[v as usize].theta, nodes[v as usize].delta))
+        } else {
+            None
+        }
+    };
+    let half = 0.5 * THETA_PERIOD;
+    let mut ends = [0.0f64; 2];
+    for (side, step) in [(0usize, -1isize), (1, 1)] {
+        let mut v = if step > 0 {
+            seg as isize + 1
+        } else {
+            seg as isize
+        };
+        let (mut th_p, mut d_p) = (th_b, d_b);
+        let mut end = None;
+        for _ in 0..=last {
+            let Some((th, d)) = at(v) else {
+                end = Some(th_p);
+                break;
+            };
+            if d > level {
+                let f = if d > d_p {
+                    (level - d_p) / (d - d_p)
+                } else {
+                    0.0
+                };
+                end = Some(th_p + f.clamp(0.0, 1.0) * (th - th_p));
+                break;
+            }
+            (th_p, d_p) = (th, d);
+            v += step;
+        }
+        match end {
+            Some(th) => ends[side] = th - th_b,
+            // all the way round: the orientation is free
+            None => return (-half, half),
+        }
+    }
+    let (lo, hi) = (ends[0].min(ends[1]), ends[0].max(ends[1]));
+    if hi - lo >= THETA_PERIOD {
+        (-half, half)
+    } else {
+        (lo.min(0.0), hi.max(0.0))
+    }
+}
+
+/// Bowls of one branch. `tol` is the persistence below which bowls are merged, `flat` the δ
+/// tolerance of the equally good orientations (both normalised). A closed branch whose δ
+/// varies by less than `tol` has no bowl but is one flat grasp: every orientation is as
+/// good (a circle); it is reported at its lowest triangle.
+fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
     let nodes = &br.nodes;
     let n = nodes.len();
     if n < 3 {
@@ -303,8 +405,23 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64) -> Vec<(X3, (f64, f64), f64)> 
     }
     prune(&mut ext, tol, cyclic);
     let ne = ext.len();
+    let half = 0.5 * THETA_PERIOD;
     if ne < 2 {
-        return Vec::new();
+        if !cyclic {
+            return Vec::new();
+        }
+        let Some(low) = nodes[..n - 1]
+            .iter()
+            .min_by(|a, b| a.delta.total_cmp(&b.delta))
+        else {
+            return Vec::new();
+        };
+        return vec![Bowl {
+            x: low.x,
+            basin: (-half, half),
+            range: (-half, half),
+            depth: 0.0,
+        }];
     }
     // θ along the loop, continued across the closing node (an open branch never wraps)
     let last = n - 1;
@@ -365,7 +482,12 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64) -> Vec<(X3, (f64, f64), f64)> 
             }
         }
         let depth = left.value.min(right.value) - e.value;
-        out.push((x, (lo - th_b, hi - th_b), depth.max(0.0)));
+        out.push(Bowl {
+            x,
+            basin: (lo - th_b, hi - th_b),
+            range: equal_range(nodes, cyclic, e.seg, th_b, e.value, e.value + flat),
+            depth: depth.max(0.0),
+        });
     }
     out
 }
@@ -400,7 +522,15 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
             format!("must be at least 4, got {}", options.seed_planes),
         ));
     }
+    if !(options.flat_tolerance.is_finite() && options.flat_tolerance >= 0.0) {
+        return Err(Error::param(
+            "flat_tolerance",
+            format!("must be finite and >= 0, got {}", options.flat_tolerance),
+        ));
+    }
     let frame = Frame::new(contour, gripper)?;
+    let delta_tolerance = (options.flat_tolerance * frame.size).max(2.0 * contour.fit_rms());
+    let flat = delta_tolerance / frame.size;
     let work = frame.work.as_ref();
     let topts = TraceOptions {
         seed_planes: options.seed_planes,
@@ -418,8 +548,8 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
             landscape.delta.push(node.delta * frame.size);
             landscape.branch.push(b);
         }
-        for (x, basin, depth) in bowls(&m, br, options.min_depth) {
-            let g = frame.grasp(x, basin, depth, b, gripper)?;
+        for bowl in bowls(&m, br, options.min_depth, flat) {
+            let g = frame.grasp(&bowl, b, gripper)?;
             // the same triangle under any labelling
             let dup = grasps.iter().position(|h| {
                 (0..3).any(|k| {
@@ -432,10 +562,12 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
                 // wider than the truth, so the shallowest copy stands
                 Some(i) => {
                     if g.depth < grasps[i].depth {
-                        grasps[i].depth = g.depth;
-                        let w = g.basin.1 - g.basin.0;
-                        let c = grasps[i].theta - g.theta;
-                        grasps[i].basin = (g.basin.0 + c, g.basin.0 + c + w);
+                        let h = &mut grasps[i];
+                        let c = h.theta - g.theta;
+                        h.depth = g.depth;
+                        h.quality = g.quality;
+                        h.basin = (g.basin.0 + c, g.basin.1 + c);
+                        h.theta_range = (g.theta_range.0 + c, g.theta_range.1 + c);
                     }
                 }
                 None => grasps.push(g),
@@ -451,14 +583,15 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
     grasps.sort_by(|a, b| {
         class(a)
             .cmp(&class(b))
-            .then(b.basin_width().total_cmp(&a.basin_width()))
-            .then(b.depth.total_cmp(&a.depth))
+            .then(b.holds_centroid.cmp(&a.holds_centroid))
+            .then(b.quality.total_cmp(&a.quality))
             .then(a.delta.total_cmp(&b.delta))
     });
     Ok(Plan2D {
         grasps,
         landscape,
         branches: branches.len(),
+        delta_tolerance,
     })
 }
 

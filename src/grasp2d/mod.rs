@@ -72,6 +72,22 @@ pub struct Grasp2D {
     pub within_limits: bool,
     /// Index of the branch of inscribed triangles this bowl lies on.
     pub branch: usize,
+    /// Orientations at which this grasp is as good as at `theta`: the θ interval `(lo, hi)`
+    /// around `theta`, followed along the branch, over which δ stays within
+    /// [`Plan2D::delta_tolerance`] of this grasp's δ (unwrapped around `theta`). Its width
+    /// is how well θ is determined: on a near-round object it is wide, and a robot may pick
+    /// the orientation in it that needs the least wrist turn. It spans the whole period
+    /// 2π/3 when the orientation is free (a circle; see [`Grasp2D::orientation_free`]).
+    pub theta_range: (f64, f64),
+    /// Whether the triangle of the three contacts contains the contour's area centroid: the
+    /// grasp holds the whole object, not a feature of its outline (a notch or a tooth).
+    pub holds_centroid: bool,
+    /// Ranking score in `[0, 1]`: the share of all orientations that slide into this
+    /// bottom (basin width over 2π/3, at most 1), discounted when the bowl is shallow:
+    /// `quality = min(basin width / (2π/3), 1) · depth / (depth + 0.01 δ)`. A bowl whose
+    /// barrier is 1 % of δ counts half: a disturbance that opens the fingers by that much
+    /// leaves it. Flat landscapes (free orientation) score 0: nothing slides anywhere.
+    pub quality: f64,
 }
 
 impl Grasp2D {
@@ -83,6 +99,17 @@ impl Grasp2D {
     /// Whether this is a feasible bottom within the gripper's limits.
     pub fn is_usable(&self) -> bool {
         self.kind == GraspKind::Feasible && self.within_limits
+    }
+
+    /// Width of [`Grasp2D::theta_range`].
+    pub fn theta_range_width(&self) -> f64 {
+        self.theta_range.1 - self.theta_range.0
+    }
+
+    /// Whether every orientation is as good as this one (δ constant within the plan's
+    /// tolerance over a whole period of θ, as on a circle).
+    pub fn orientation_free(&self) -> bool {
+        self.theta_range_width() >= THETA_PERIOD * (1.0 - 1e-9)
     }
 }
 
@@ -103,13 +130,18 @@ pub struct Landscape {
 pub struct Plan2D {
     /// Every bowl bottom, ranked best first: feasible and within the gripper's limits first,
     /// then feasible outside the limits, then traps within, then traps outside; within a
-    /// class by basin width (the range of orientations that slide into the bottom, i.e.
-    /// robustness to the initial orientation), then by depth, then by smaller δ.
+    /// class, grasps that hold the area centroid ([`Grasp2D::holds_centroid`]) before those
+    /// that do not (a grasp in a notch of the outline), then by [`Grasp2D::quality`], then
+    /// by smaller δ.
     pub grasps: Vec<Grasp2D>,
     /// The δ(θ) landscape.
     pub landscape: Landscape,
     /// Number of branches of inscribed triangles.
     pub branches: usize,
+    /// The δ tolerance of [`Grasp2D::theta_range`], in the contour's units: the larger of
+    /// [`PlanOptions::flat_tolerance`] times the contour's size and twice the contour's fit
+    /// RMS (the outline is not known better than that, so neither is δ).
+    pub delta_tolerance: f64,
 }
 
 impl Plan2D {
@@ -134,6 +166,9 @@ pub struct PlanOptions {
     pub seed_planes: usize,
     /// Cap on continuation steps over all branches.
     pub max_steps: usize,
+    /// δ differences below this, relative to the contour's size, count as equal when
+    /// [`Grasp2D::theta_range`] is measured (see [`Plan2D::delta_tolerance`]).
+    pub flat_tolerance: f64,
 }
 
 impl Default for PlanOptions {
@@ -142,6 +177,7 @@ impl Default for PlanOptions {
             min_depth: 1e-6,
             seed_planes: 64,
             max_steps: 2_000_000,
+            flat_tolerance: 1e-5,
         }
     }
 }

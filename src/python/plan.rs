@@ -93,17 +93,42 @@ impl PyGrasp2D {
     fn branch(&self) -> usize {
         self.inner.branch
     }
+    /// θ interval (lo, hi) around theta over which δ stays within the plan's
+    /// delta_tolerance: the orientations that are as good as theta.
+    #[getter]
+    fn theta_range(&self) -> (f64, f64) {
+        self.inner.theta_range
+    }
+    /// Whether every orientation is as good (theta_range spans the period 2π/3).
+    #[getter]
+    fn orientation_free(&self) -> bool {
+        self.inner.orientation_free()
+    }
+    /// Whether the contact triangle contains the outline's area centroid.
+    #[getter]
+    fn holds_centroid(&self) -> bool {
+        self.inner.holds_centroid
+    }
+    /// Ranking score in [0, 1]: basin share of the period times depth / (depth + 0.01 δ).
+    #[getter]
+    fn quality(&self) -> f64 {
+        self.inner.quality
+    }
     fn __repr__(&self) -> String {
         let g = &self.inner;
+        let b = |v: bool| if v { "True" } else { "False" };
         format!(
-            "Grasp2D(kind='{}', delta={:.6}, theta={:.6}, center=({:.6}, {:.6}), depth={:.3e}, within_limits={})",
+            "Grasp2D(kind='{}', delta={:.6}, theta={:.6}, center=({:.6}, {:.6}), depth={:.3e}, quality={:.3}, holds_centroid={}, orientation_free={}, within_limits={})",
             g.kind.as_str(),
             g.delta,
             g.theta,
             g.center.x,
             g.center.y,
             g.depth,
-            if g.within_limits { "True" } else { "False" }
+            g.quality,
+            b(g.holds_centroid),
+            b(g.orientation_free()),
+            b(g.within_limits)
         )
     }
 }
@@ -115,6 +140,7 @@ pub struct PyPlan2D {
     usable: bool,
     landscape: crate::grasp2d::Landscape,
     branches: usize,
+    delta_tolerance: f64,
 }
 
 impl PyPlan2D {
@@ -130,6 +156,7 @@ impl PyPlan2D {
             usable,
             landscape: plan.landscape,
             branches: plan.branches,
+            delta_tolerance: plan.delta_tolerance,
         })
     }
 }
@@ -176,6 +203,11 @@ impl PyPlan2D {
     fn branches(&self) -> usize {
         self.branches
     }
+    /// δ tolerance of the grasps' theta_range, in the contour's units.
+    #[getter]
+    fn delta_tolerance(&self) -> f64 {
+        self.delta_tolerance
+    }
     fn __len__(&self) -> usize {
         self.grasps.len()
     }
@@ -195,15 +227,17 @@ impl PyPlan2D {
 
 /// Plans every bowl of the contour for the gripper.
 #[pyfunction]
-#[pyo3(name = "plan_2d", signature = (contour, gripper, *, min_depth=1e-6))]
+#[pyo3(name = "plan_2d", signature = (contour, gripper, *, min_depth=1e-6, flat_tolerance=1e-5))]
 pub fn plan_2d_py(
     py: Python<'_>,
     contour: &PyContour,
     gripper: &PyGripper,
     min_depth: f64,
+    flat_tolerance: f64,
 ) -> PyResult<PyPlan2D> {
     let opts = PlanOptions {
         min_depth,
+        flat_tolerance,
         ..Default::default()
     };
     let (c, g) = (&contour.inner, &gripper.inner);
@@ -215,18 +249,21 @@ pub fn plan_2d_py(
 /// to serial calls. `errors="raise"` raises the first failure (naming its index);
 /// `errors="return"` puts the exception object in that slot instead.
 #[pyfunction]
-#[pyo3(name = "plan_2d_batch", signature = (contours, gripper, *, min_depth=1e-6, threads=0, errors="raise"))]
+#[pyo3(name = "plan_2d_batch", signature = (contours, gripper, *, min_depth=1e-6, flat_tolerance=1e-5, threads=0, errors="raise"))]
+#[allow(clippy::too_many_arguments)]
 pub fn plan_2d_batch_py(
     py: Python<'_>,
     contours: Vec<PyRef<'_, PyContour>>,
     gripper: &PyGripper,
     min_depth: f64,
+    flat_tolerance: f64,
     threads: i64,
     errors: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
     let threads = BatchArgs::new(threads, errors)?;
     let opts = PlanOptions {
         min_depth,
+        flat_tolerance,
         ..Default::default()
     };
     let refs: Vec<&crate::contour::Contour> = contours.iter().map(|c| &c.inner).collect();

@@ -340,7 +340,10 @@ def planned(pts, gripper=UNLIMITED, scale=1.0, **kw):
     return c, p
 
 
-case("plan circle: no bowl", Valid(lambda cp: len(cp[1]) == 0 and cp[1].best is None))(lambda: planned(circle()))
+case(
+    "plan circle: one grasp, orientation free",
+    Valid(lambda cp: len(cp[1]) == 1 and cp[1].best is not None and cp[1].best.orientation_free),
+)(lambda: planned(circle()))
 case("plan egg 1e-12", Valid(lambda cp: len(cp[1]) > 0))(lambda: planned(egg(s=1e-12), scale=1e-12))
 case("plan egg 1e12", Valid(lambda cp: len(cp[1]) > 0))(lambda: planned(egg(s=1e12), scale=1e12))
 case("plan egg at 1e6", Valid(lambda cp: len(cp[1]) > 0))(lambda: planned(egg(c=(1e6, 1e6)), scale=1.0))

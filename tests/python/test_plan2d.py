@@ -47,10 +47,14 @@ def test_grasps_satisfy_the_design_invariants(seed):
         assert g.depth >= 0
 
 
-def test_circle_has_no_bowl_and_the_landscape_is_flat():
+def test_circle_has_one_free_grasp_and_the_landscape_is_flat():
     t = np.linspace(0, 2 * np.pi, 256, endpoint=False)
     plan = gr.plan_2d(gr.Contour.from_points(2.0 * np.c_[np.cos(t), np.sin(t)]), unlimited())
-    assert plan.grasps == () and plan.best is None
+    assert len(plan.grasps) == 1
+    g = plan.best
+    assert g.orientation_free and g.depth == 0 and g.quality == 0 and g.holds_centroid
+    assert g.theta_range[1] - g.theta_range[0] == pytest.approx(2 * np.pi / 3)
+    assert g.delta == pytest.approx(2.0, rel=1e-6)
     theta, delta, branch = plan.landscape
     assert theta.shape == delta.shape == branch.shape
     assert np.allclose(delta, 2.0, rtol=1e-6)
