@@ -5,11 +5,23 @@
 //! as the design note fixes.
 
 use crate::error::{Error, Result};
-use crate::polygon::{dedup_closed, find_self_intersection, outer_boundary, signed_area};
+use crate::polygon::{dedup_closed, densify, find_self_intersection, outer_boundary, signed_area};
 use crate::spline::{fit_periodic, FitOptions, PeriodicSpline, Vec2};
 
 /// Minimum number of distinct points a contour is fitted to.
 pub const MIN_POINTS: usize = 8;
+
+/// Smoothing tried, in multiples of the outline's resolution, when the fit of a simple
+/// polygon crosses itself or has a cusp (a ragged outline: a least-squares spline rings at
+/// its sharp corners). The last step, 4 resolutions (4 px for a camera outline), is the bound.
+pub const SMOOTHING_LADDER: [f64; 7] = [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0];
+
+/// Before the smoothing ladder, edges longer than the perimeter over this are subdivided.
+pub const DENSE_SAMPLES: usize = 256;
+
+/// The resolution of an outline given as plain points: this fraction of its size (half its
+/// bounding-box diagonal), so the smoothing ladder ends at 2 % of the size.
+pub const RELATIVE_RESOLUTION: f64 = 5e-3;
 
 /// A closed, counter-clockwise, simple contour represented by a periodic cubic B-spline.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,6 +30,7 @@ pub struct Contour {
     length: f64,
     area: f64,
     rms: f64,
+    smoothing: f64,
     centroid: Vec2,
 }
 
@@ -69,13 +82,31 @@ impl Contour {
     /// few rounds of parameter correction; it is computed in a normalised frame, so it is
     /// equivariant under translation and scaling and works at any coordinate scale.
     ///
+    /// A simple polygon always gets a simple contour: when the fit crosses itself or has a
+    /// cusp (a ragged outline), it is repeated with the smoothing of [`SMOOTHING_LADDER`]
+    /// (multiples of [`RELATIVE_RESOLUTION`] times the polygon's size, in its own units) until
+    /// it is simple. [`Contour::smoothing`] and [`Contour::fit_rms`] report what was used.
+    ///
     /// # Errors
     /// [`Error::NonFinite`] for NaN or infinite coordinates, [`Error::TooFewPoints`] for
     /// fewer than 8 distinct points, [`Error::ZeroArea`] for collinear points,
     /// [`Error::SelfIntersecting`] if the polygon crosses or touches itself,
     /// [`Error::Parameter`] for bad fit options, [`Error::SplineSelfIntersecting`] if the
-    /// fitted curve crosses itself or has a cusp.
+    /// fitted curve crosses itself or has a cusp even at the ladder's largest smoothing.
     pub fn from_points(points: &[[f64; 2]], options: &FitOptions) -> Result<Self> {
+        Self::fit_outline(points, options, None)
+    }
+
+    /// [`Contour::from_points`] for an outline of known resolution (a camera outline: the
+    /// pixel size, in the points' units); `None` takes [`RELATIVE_RESOLUTION`] of its size.
+    ///
+    /// # Errors
+    /// As [`Contour::from_points`].
+    pub(crate) fn fit_outline(
+        points: &[[f64; 2]],
+        options: &FitOptions,
+        resolution: Option<f64>,
+    ) -> Result<Self> {
         let mut pts = check_points(points)?;
         let (centre, size) = frame(&pts);
         if size <= 0.0 || !size.is_finite() {
@@ -103,15 +134,16 @@ impl Contour {
             smoothing: options.smoothing.map(|v| v / size),
             ..*options
         };
-        let attempt = |opts: &FitOptions| -> Result<Contour> {
-            let fit = fit_periodic(&local, opts)?;
+        let attempt = |points: &[Vec2], opts: &FitOptions| -> Result<Contour> {
+            let fit = fit_periodic(points, opts)?;
             let ctrl: Vec<Vec2> = fit
                 .spline
                 .control_points()
                 .iter()
                 .map(|c| centre + c * size)
                 .collect();
-            let contour = Self::build(PeriodicSpline::new(ctrl)?, fit.rms * size)?;
+            let smoothing = opts.smoothing.unwrap_or(0.0) * size;
+            let contour = Self::build(PeriodicSpline::new(ctrl)?, fit.rms * size, smoothing)?;
             contour.check_simple(&fit.spline)?;
             Ok(contour)
         };
@@ -141,14 +173,52 @@ impl Contour {
                 });
             }
         }
-        let mut result = attempt(&tries[0]);
+        let first = attempt(&local, &tries[0]);
+        let Err(Error::SplineSelfIntersecting { detail }) = first else {
+            return first;
+        };
         for opts in &tries[1..] {
-            match result {
-                Err(Error::SplineSelfIntersecting { .. }) => result = attempt(opts),
-                _ => break,
+            match attempt(&local, opts) {
+                Err(Error::SplineSelfIntersecting { .. }) => continue,
+                other => return other,
             }
         }
-        result
+        // Then the polygon is taken for the outline itself: its long edges are subdivided
+        // (a sparse polygon's vertices are too few for the spline to follow its corners) and
+        // the smoothing ladder climbed, above any smoothing asked for.
+        let dense = densify(&local, DENSE_SAMPLES);
+        let unit = resolution
+            .filter(|r| r.is_finite() && *r > 0.0)
+            .map_or(RELATIVE_RESOLUTION, |r| r / size);
+        let asked = local_options.smoothing.unwrap_or(0.0);
+        let mut ladder = Vec::new();
+        if dense.len() > local.len() {
+            ladder.push(local_options);
+        }
+        for step in SMOOTHING_LADDER {
+            if step * unit > asked {
+                ladder.push(FitOptions {
+                    smoothing: Some(step * unit),
+                    ..local_options
+                });
+            }
+        }
+        for opts in &ladder {
+            match attempt(&dense, opts) {
+                Err(Error::SplineSelfIntersecting { .. }) => continue,
+                other => return other,
+            }
+        }
+        let bound = SMOOTHING_LADDER[SMOOTHING_LADDER.len() - 1] * unit * size;
+        Err(Error::SplineSelfIntersecting {
+            detail: format!(
+                "{detail}, and still with smoothing up to {bound:.3e} ({} times the outline's \
+                 resolution of {:.3e}): the outline is too ragged or too thin for a simple \
+                 curve; pass a larger smoothing or simplify the outline",
+                SMOOTHING_LADDER[SMOOTHING_LADDER.len() - 1],
+                unit * size
+            ),
+        })
     }
 
     /// A contour from the control points of a uniform periodic cubic B-spline (see
@@ -188,12 +258,12 @@ impl Contour {
         } else {
             (PeriodicSpline::new(pts)?, local)
         };
-        let c = Self::build(spline, 0.0)?;
+        let c = Self::build(spline, 0.0, 0.0)?;
         c.check_simple(&local)?;
         Ok(c)
     }
 
-    fn build(spline: PeriodicSpline, rms: f64) -> Result<Self> {
+    fn build(spline: PeriodicSpline, rms: f64, smoothing: f64) -> Result<Self> {
         let m = spline.len();
         let centroid = spline
             .control_points()
@@ -210,6 +280,7 @@ impl Contour {
             length,
             area,
             rms,
+            smoothing,
             centroid,
         })
     }
@@ -270,7 +341,11 @@ impl Contour {
             .iter()
             .map(|c| (c - centre) / scale)
             .collect();
-        Self::build(PeriodicSpline::new(ctrl)?, self.rms / scale)
+        Self::build(
+            PeriodicSpline::new(ctrl)?,
+            self.rms / scale,
+            self.smoothing / scale,
+        )
     }
 
     /// The underlying spline.
@@ -302,6 +377,13 @@ impl Contour {
     /// points).
     pub fn fit_rms(&self) -> f64 {
         self.rms
+    }
+
+    /// The smoothing the fit used (its target RMS distance, in the points' units): what was
+    /// asked for, or more where the fit had to be smoothed to stay simple (see
+    /// [`Contour::from_points`]); 0 for a plain least-squares fit or control points.
+    pub fn smoothing(&self) -> f64 {
+        self.smoothing
     }
 
     /// Characteristic size: the radius of the circle of equal area. Tolerances are relative
@@ -422,37 +504,9 @@ impl Contour {
             ..Default::default()
         };
         // Where the contour is concave with a radius under r, the offset has a real concave
-        // corner (two offset branches meet), which the fit may ring into a tiny loop at.
-        Contour::fit_exact_outline(&raw, &opts, self.size())
-    }
-
-    /// [`Contour::from_points`] for the points of an exact outline (a silhouette's, an offset
-    /// curve's). A least-squares spline through a sharp corner of such an outline can ring
-    /// into a tiny loop there; when the fit fails and no smoothing was asked for, it is
-    /// retried with a little smoothing — an RMS of 1e-4, then 1e-3, of `size`, far below what
-    /// a finger can feel. The first error is returned if every try fails.
-    ///
-    /// # Errors
-    /// As [`Contour::from_points`].
-    pub(crate) fn fit_exact_outline(
-        points: &[[f64; 2]],
-        options: &FitOptions,
-        size: f64,
-    ) -> Result<Contour> {
-        let first = Contour::from_points(points, options);
-        if first.is_ok() || options.smoothing.is_some() {
-            return first;
-        }
-        for rel in [1e-4, 1e-3] {
-            let smoothed = FitOptions {
-                smoothing: Some(rel * size),
-                ..*options
-            };
-            if let Ok(c) = Contour::from_points(points, &smoothed) {
-                return Ok(c);
-            }
-        }
-        first
+        // corner (two offset branches meet), which the fit may ring into a tiny loop at: the
+        // smoothing ladder of the fit takes care of it.
+        Contour::fit_outline(&raw, &opts, None)
     }
 
     /// Points of the curve offset outward by `r`: `n` even steps in the parameter, each step
@@ -553,6 +607,86 @@ mod tests {
             Contour::from_points(&star, &FitOptions::default()),
             Err(Error::SelfIntersecting { .. })
         ));
+    }
+
+    /// A 12-gon with two spikes (rounded to 4 digits): a least-squares spline through its
+    /// vertices loops at the spikes, whatever the knots or the number of control points.
+    const SPIKY: [[f64; 2]; 12] = [
+        [-0.1889, 0.7330],
+        [-0.7864, 2.0101],
+        [-0.3411, 0.8675],
+        [-0.5324, 0.6527],
+        [-1.7014, 1.1687],
+        [-0.7063, 0.2523],
+        [-0.7837, 0.1936],
+        [-0.8466, -0.3917],
+        [-0.3432, -0.9151],
+        [0.3919, -0.6010],
+        [0.5758, -0.6703],
+        [0.8173, -0.0958],
+    ];
+
+    #[test]
+    fn a_ragged_polygon_climbs_the_smoothing_ladder_to_a_simple_contour() {
+        let c = Contour::from_points(&SPIKY, &FitOptions::default()).unwrap();
+        // smoothing was needed, and is one of the ladder's steps
+        let size = {
+            let pts: Vec<Vec2> = SPIKY.iter().map(|p| Vec2::new(p[0], p[1])).collect();
+            frame(&pts).1
+        };
+        assert!(c.smoothing() > 0.0);
+        let step = c.smoothing() / (RELATIVE_RESOLUTION * size);
+        assert!(
+            SMOOTHING_LADDER.iter().any(|s| (s - step).abs() < 1e-9),
+            "{step}"
+        );
+        // a simple curve: no two chords of a dense sampling cross, and it stays near the
+        // polygon (its RMS distance to the densified points is about the smoothing)
+        let n = 4000;
+        let pts: Vec<Vec2> = (0..n).map(|k| c.point(k as f64 / n as f64)).collect();
+        assert!(find_self_intersection(&pts).is_none());
+        assert!(
+            c.fit_rms() <= 1.5 * c.smoothing(),
+            "{} vs {}",
+            c.fit_rms(),
+            c.smoothing()
+        );
+        // the plain fits of the polygon all loop: the ladder is what made it simple
+        for opts in [
+            FitOptions::default(),
+            FitOptions {
+                adaptive_knots: false,
+                ..Default::default()
+            },
+        ] {
+            let plain =
+                crate::spline::fit_periodic(&SPIKY.map(|p| Vec2::new(p[0], p[1])), &opts).unwrap();
+            let q: Vec<Vec2> = (0..n)
+                .map(|k| plain.spline.point(k as f64 / n as f64))
+                .collect();
+            let cusp = (0..n).any(|k| {
+                let (a, b) = (q[(k + 1) % n] - q[k], q[(k + 2) % n] - q[(k + 1) % n]);
+                a.dot(&b) <= 0.0
+            });
+            assert!(find_self_intersection(&q).is_some() || cusp);
+        }
+    }
+
+    #[test]
+    fn a_needle_is_an_error_that_names_the_bound_and_the_way_out() {
+        // a spike far thinner than any smoothing the ladder allows
+        let mut pts: Vec<[f64; 2]> = (0..40)
+            .map(|k| {
+                let t = k as f64 / 40.0 * std::f64::consts::TAU;
+                [t.cos(), t.sin()]
+            })
+            .collect();
+        pts.splice(1..1, [[0.997, 0.0780], [3.0, 0.0785], [0.997, 0.0790]]);
+        let e = Contour::from_points(&pts, &FitOptions::default()).unwrap_err();
+        let msg = e.to_string();
+        assert!(matches!(e, Error::SplineSelfIntersecting { .. }), "{msg}");
+        assert!(msg.contains("still with smoothing up to"), "{msg}");
+        assert!(msg.contains("pass a larger smoothing"), "{msg}");
     }
 
     #[test]

@@ -60,11 +60,9 @@ pub enum Error {
         /// Index of the second segment.
         second: usize,
     },
-    /// The fitted spline crosses itself although the input polygon does not: too few control
-    /// points or too much smoothing for a thin feature.
-    #[error(
-        "the fitted spline self-intersects ({detail}); use more control points or less smoothing"
-    )]
+    /// The fitted spline crosses itself or has a cusp although the input polygon does not
+    /// (the detail says where, and what was tried).
+    #[error("the fitted spline self-intersects ({detail})")]
     SplineSelfIntersecting {
         /// What was detected.
         detail: String,

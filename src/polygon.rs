@@ -130,6 +130,29 @@ pub fn dedup_closed(points: &[Vec2]) -> Vec<Vec2> {
     out
 }
 
+/// The closed polygon with every edge longer than `perimeter / samples` cut into equal
+/// pieces no longer than that (its vertices kept, in order).
+pub fn densify(points: &[Vec2], samples: usize) -> Vec<Vec2> {
+    let k = points.len();
+    let edge = |i: usize| points[(i + 1) % k] - points[i];
+    let perimeter: f64 = (0..k).map(|i| edge(i).norm()).sum();
+    let h = perimeter / samples.max(1) as f64;
+    let mut out = Vec::with_capacity(k + samples);
+    for i in 0..k {
+        let (p, e) = (points[i], edge(i));
+        let pieces = if h > 0.0 && h.is_finite() {
+            // bounded: the pieces of all edges add up to at most k + samples
+            ((e.norm() / h).ceil() as usize).clamp(1, samples.max(1))
+        } else {
+            1
+        };
+        for j in 0..pieces {
+            out.push(p + e * (j as f64 / pieces as f64));
+        }
+    }
+    out
+}
+
 /// Uniform grid over segments' bounding boxes, for candidate pairs.
 pub(crate) struct Grid {
     origin: Vec2,

@@ -84,14 +84,14 @@ impl Silhouette {
     /// the least-squares fit: the spline would cut its corners by a large fraction of the
     /// size. So every edge longer than `perimeter / OUTLINE_SAMPLES` is subdivided evenly
     /// first; the outline's own vertices are kept. Dense outlines are fitted as they are.
-    /// When that fit fails and no smoothing was asked for, it is retried with an RMS of 1e-4,
-    /// then 1e-3, of the size (a spline can ring into a tiny loop at a sharp corner).
+    /// A spline can ring into a tiny loop at a sharp corner: the fit then climbs
+    /// [`Contour::from_points`]' smoothing ladder until it is simple.
     ///
     /// # Errors
     /// As [`Contour::from_points`]; an outline that touches itself at a vertex (two pieces
     /// meeting at one point) is [`Error::SelfIntersecting`].
     pub fn contour(&self, options: &FitOptions) -> Result<Contour> {
-        Contour::fit_exact_outline(&self.fit_points(), options, self.size())
+        Contour::fit_outline(&self.fit_points(), options, None)
     }
 
     /// The points [`Silhouette::contour`] fits: the outline with long edges subdivided.

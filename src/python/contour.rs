@@ -201,6 +201,19 @@ impl PyContour {
         self.inner.fit_rms()
     }
 
+    /// Smoothing the fit used (target RMS distance, in the points' units): as asked, or more
+    /// where a ragged outline had to be smoothed to give a simple curve; 0 for a plain fit.
+    #[getter]
+    fn smoothing(&self) -> f64 {
+        self.inner.smoothing()
+    }
+
+    /// Centroid of the enclosed area, (2,).
+    #[getter]
+    fn area_centroid<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        super::convert::vec2(py, self.inner.area_centroid())
+    }
+
     /// Radius of the circle of equal area.
     #[getter]
     fn size(&self) -> f64 {

@@ -383,7 +383,9 @@ fn fit_points(points: &[Vec2], opts: &VisionOptions) -> Result<Contour> {
             [q.x, q.y]
         })
         .collect();
-    Contour::from_points(&raw, &opts.fit)
+    // the outline's resolution is the pixel: a ragged boundary is smoothed in pixels
+    let pixel = 0.5 * (opts.frame.pixel_size[0] + opts.frame.pixel_size[1]);
+    Contour::fit_outline(&raw, &opts.fit, Some(pixel))
 }
 
 /// Traces, places and fits one component. The partial-area positions are tried first, then
