@@ -5,7 +5,9 @@
 //! as the design note fixes.
 
 use crate::error::{Error, Result};
-use crate::polygon::{dedup_closed, densify, find_self_intersection, outer_boundary, signed_area};
+use crate::polygon::{
+    canonical_start, dedup_closed, densify, find_self_intersection, outer_boundary, signed_area,
+};
 use crate::spline::{fit_periodic, FitOptions, PeriodicSpline, Vec2};
 
 /// Minimum number of distinct points a contour is fitted to.
@@ -129,6 +131,11 @@ impl Contour {
                 second: j,
             });
         }
+        // The knots are anchored where the parameter starts: start at a point fixed by the
+        // shape alone, so that the contour does not depend on where the outline starts, nor
+        // (up to rounding) on how it is turned, mirrored or shifted.
+        let start = canonical_start(&local);
+        local.rotate_left(start);
         // the smoothing target is a distance in the caller's units
         let local_options = FitOptions {
             smoothing: options.smoothing.map(|v| v / size),
@@ -379,9 +386,11 @@ impl Contour {
         self.rms
     }
 
-    /// The smoothing the fit used (its target RMS distance, in the points' units): what was
-    /// asked for, or more where the fit had to be smoothed to stay simple (see
+    /// The smoothing the fit was run with (its target RMS distance, in the points' units):
+    /// what was asked for, or more where the fit had to be smoothed to stay simple (see
     /// [`Contour::from_points`]); 0 for a plain least-squares fit or control points.
+    /// [`Contour::fit_rms`] is what the fit achieved: larger than the target where even the
+    /// unsmoothed fit is that far from the points.
     pub fn smoothing(&self) -> f64 {
         self.smoothing
     }
@@ -641,16 +650,11 @@ mod tests {
             "{step}"
         );
         // a simple curve: no two chords of a dense sampling cross, and it stays near the
-        // polygon (its RMS distance to the densified points is about the smoothing)
+        // polygon (RMS distance to its densified points within 0.2 % of its size)
         let n = 4000;
         let pts: Vec<Vec2> = (0..n).map(|k| c.point(k as f64 / n as f64)).collect();
         assert!(find_self_intersection(&pts).is_none());
-        assert!(
-            c.fit_rms() <= 1.5 * c.smoothing(),
-            "{} vs {}",
-            c.fit_rms(),
-            c.smoothing()
-        );
+        assert!(c.fit_rms() < 2e-3 * size, "{} vs {size}", c.fit_rms());
         // the plain fits of the polygon all loop: the ladder is what made it simple
         for opts in [
             FitOptions::default(),

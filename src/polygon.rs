@@ -130,6 +130,54 @@ pub fn dedup_closed(points: &[Vec2]) -> Vec<Vec2> {
     out
 }
 
+/// Index of a vertex fixed by the shape of a closed counter-clockwise polygon alone, not by
+/// where its list starts nor (up to rounding) by how it is turned, mirrored or shifted: the
+/// vertex farthest from the area centroid. Near-ties (within 1e-9 of the largest distance,
+/// as a symmetric shape has) are settled by the distances of the following vertices, read
+/// counter-clockwise; vertices that stay tied are images of each other under a symmetry of
+/// the polygon, so either is right.
+pub fn canonical_start(points: &[Vec2]) -> usize {
+    let n = points.len();
+    if n == 0 {
+        return 0;
+    }
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    let o = points[0];
+    for i in 0..n {
+        let (p, q) = (points[i] - o, points[(i + 1) % n] - o);
+        let c = p.x * q.y - q.x * p.y;
+        a += c;
+        cx += (p.x + q.x) * c;
+        cy += (p.y + q.y) * c;
+    }
+    let centre = if a != 0.0 && a.is_finite() {
+        o + Vec2::new(cx, cy) / (3.0 * a)
+    } else {
+        points.iter().fold(Vec2::zeros(), |s, p| s + p) / n as f64
+    };
+    let d: Vec<f64> = points.iter().map(|p| (p - centre).norm_squared()).collect();
+    let top = d.iter().cloned().fold(0.0f64, f64::max);
+    let tol = 1e-9 * top;
+    let mut best: Option<usize> = None;
+    for i in (0..n).filter(|&i| d[i] >= top - tol) {
+        let Some(b) = best else {
+            best = Some(i);
+            continue;
+        };
+        // the first following distance that differs beyond the tolerance decides
+        for k in 1..n {
+            let (u, v) = (d[(i + k) % n], d[(b + k) % n]);
+            if (u - v).abs() > tol {
+                if u > v {
+                    best = Some(i);
+                }
+                break;
+            }
+        }
+    }
+    best.unwrap_or(0)
+}
+
 /// The closed polygon with every edge longer than `perimeter / samples` cut into equal
 /// pieces no longer than that (its vertices kept, in order).
 pub fn densify(points: &[Vec2], samples: usize) -> Vec<Vec2> {

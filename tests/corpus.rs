@@ -1409,11 +1409,13 @@ fn corpus() -> Vec<Case> {
         let k3 = graspar_rs::contacts_3d(g, &s)?;
         // the rim of an ellipsoid seen along z lies at z = 0; this faceted one (frequency 12)
         // has silhouette vertices up to 0.055 off it. Each contact lies on the mesh, within
-        // that band (the contact is on the fitted contour, a hair off the outline).
+        // that band (the contact is on the fitted contour: off the outline by a few times
+        // the fit's RMS distance, more where the outline has a corner).
+        let near = 5.0 * c.fit_rms();
         let on_mesh = k3
             .points()
             .iter()
-            .all(|q| mesh.distance([q.x, q.y, q.z]) < 1e-3);
+            .all(|q| mesh.distance([q.x, q.y, q.z]) < near);
         ok(
             on_mesh && k3.points().iter().all(|q| q.z.abs() < 0.06),
             "rim depth",

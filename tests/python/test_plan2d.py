@@ -1,5 +1,7 @@
 """The 2D planner from Python, against oracles computed here with numpy."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -216,19 +218,28 @@ def test_regression_a_run_away_trace_plans():
     assert len(plan.grasps) == 4
 
 
+# Contours on which the planner once failed, kept as their splines: a fit of the same points
+# today starts elsewhere (at the point fixed by the shape) and is a slightly different curve.
+REGRESSIONS = np.load(Path(__file__).resolve().parents[1] / "fixtures" / "planner_regressions.npz")
+
+
+def regression(seed, amp):
+    return gr.Contour.from_control_points(REGRESSIONS[f"blob_{seed}_{amp}"])
+
+
 def test_regression_an_island_branch_is_found():
-    plan = gr.plan_2d(gr.Contour.from_points(blob(1, 0.5)), unlimited())
+    plan = gr.plan_2d(regression(1, 0.5), unlimited())
     assert plan.branches == 2
     assert any(abs(g.delta - 0.93665) < 1e-4 and g.kind == "trap" for g in plan.grasps)
 
 
 def test_regression_depth_and_basin_across_a_narrow_bowl():
-    plan = gr.plan_2d(gr.Contour.from_points(blob(31, 0.7)), unlimited())
+    plan = gr.plan_2d(regression(31, 0.7), unlimited())
     g = min(plan.grasps, key=lambda g: abs(g.delta - 0.373423653))
     assert g.depth == pytest.approx(0.40906, abs=2e-4)
     assert np.degrees(g.basin[0]) == pytest.approx(82.1, abs=0.5)
     assert np.degrees(g.basin[1]) == pytest.approx(96.0, abs=0.5)
-    plan = gr.plan_2d(gr.Contour.from_points(blob(62, 0.6)), unlimited())
+    plan = gr.plan_2d(regression(62, 0.6), unlimited())
     assert any(abs(g.delta - 0.651598606) < 1e-6 for g in plan.grasps)
     near = min(plan.grasps, key=lambda g: abs(g.delta - 0.651530346))
     assert near.depth == pytest.approx(7.13e-5, rel=0.02)
@@ -240,7 +251,7 @@ def test_regression_branches_are_not_counted_twice():
 
 
 def test_basins_of_neighbouring_bowls_meet():
-    plan = gr.plan_2d(gr.Contour.from_points(blob(62, 0.6)), unlimited())
+    plan = gr.plan_2d(regression(62, 0.6), unlimited())
     a = min(plan.grasps, key=lambda g: abs(g.delta - 0.651598606))
     b = min(plan.grasps, key=lambda g: abs(g.delta - 0.651530346))
     assert abs(a.basin[1] - b.basin[0]) < 1e-6 or abs(b.basin[1] - a.basin[0]) < 1e-6
