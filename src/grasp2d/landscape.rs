@@ -379,8 +379,9 @@ fn equal_range(
 
 /// Bowls of one branch. `tol` is the persistence below which bowls are merged, `flat` the δ
 /// tolerance of the equally good orientations (both normalised). A closed branch whose δ
-/// varies by less than `tol` has no bowl but is one flat grasp: every orientation is as
-/// good (a circle); it is reported at its lowest triangle.
+/// varies by less than `tol` has no bowl but is one flat grasp: every orientation it
+/// reaches is as good (on a circle, every orientation); it is reported at its lowest
+/// stationary triangle.
 fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
     let nodes = &br.nodes;
     let n = nodes.len();
@@ -403,6 +404,7 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
             e.x = Some(x);
         }
     }
+    let refined = ext.clone();
     prune(&mut ext, tol, cyclic);
     let ne = ext.len();
     let half = 0.5 * THETA_PERIOD;
@@ -410,16 +412,41 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
         if !cyclic {
             return Vec::new();
         }
-        let Some(low) = nodes[..n - 1]
+        // the lowest refined minimum (a stationary triangle, so Proposition 1 holds), else
+        // the lowest node (a circle, where every triangle is stationary)
+        let lowest_min = refined
+            .iter()
+            .filter(|e| e.is_min)
+            .filter_map(|e| e.x.map(|x| (x, e.value)))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let lowest_node = nodes[..n - 1]
             .iter()
             .min_by(|a, b| a.delta.total_cmp(&b.delta))
-        else {
+            .map(|nd| (nd.x, nd.delta));
+        let Some((x, _)) = lowest_min.or(lowest_node) else {
             return Vec::new();
         };
+        // every orientation the branch reaches is as good: the whole period on a circle,
+        // the few degrees a small island spans
+        let p = x.map(|v| m.contour().point(v));
+        let th = theta_of(&p);
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for nd in nodes {
+            lo = lo.min(nd.theta);
+            hi = hi.max(nd.theta);
+        }
+        let span = if hi - lo >= THETA_PERIOD {
+            (-half, half)
+        } else {
+            // offsets from the bottom's θ, taken next to the branch's θ range
+            let mid = 0.5 * (lo + hi);
+            let th_b = mid + wrap_pi(th - mid);
+            ((lo - th_b).min(0.0), (hi - th_b).max(0.0))
+        };
         return vec![Bowl {
-            x: low.x,
-            basin: (-half, half),
-            range: (-half, half),
+            x,
+            basin: span,
+            range: span,
             depth: 0.0,
         }];
     }
