@@ -389,13 +389,9 @@ fn same_triangle(a: &[f64; 3], b: &[f64; 3], tol: f64) -> bool {
 
 #[test]
 fn brute_force_finds_no_bottom_the_planner_misses() {
-    // Twice the default seed planes: the default misses islands of triangles whose contacts
-    // each move less than 1/64 of the perimeter (one in this battery: a small trap near a
-    // sharp corner of the deepest blob); see `PlanOptions::seed_planes`.
-    let options = PlanOptions {
-        seed_planes: 128,
-        ..Default::default()
-    };
+    // the default options: the seed planes that follow the contour's turning find the
+    // islands of small triangles near sharp corners
+    let options = PlanOptions::default();
     for shape in battery() {
         let c = shape.contour(300);
         let size = (c.area() / PI).sqrt();

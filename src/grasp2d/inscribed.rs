@@ -350,12 +350,16 @@ pub struct Branch {
 /// Limits and resolution of the tracer.
 #[derive(Debug, Clone, Copy)]
 pub struct TraceOptions {
-    /// Number of seed planes `x1 = s_k` (default 64). Every branch whose contact parameters
-    /// cross one of the planes is found and then traced whole; a closed island whose three
-    /// contacts each stay within less than 1/64 of the perimeter is not seeded. The brute-force test's shape battery has one such
-    /// island at the default (a small trap near a sharp corner of its deepest blob; that test
-    /// runs with 128 planes); raise this for outlines with fine, isolated detail.
+    /// Number of evenly spaced seed planes `x1 = s_k` (default 32). Every branch whose
+    /// contact parameters cross one of the planes is found and then traced whole; a closed
+    /// island whose three contacts each stay between two neighbouring planes (of these and
+    /// of `turn_per_plane`) is not seeded. Raise this for outlines with fine, isolated
+    /// detail.
     pub seed_planes: usize,
+    /// Extra seed planes where the contour turns fast: one wherever the tangent has turned
+    /// by this angle (radians) since the last plane (0: none). Small inscribed triangles,
+    /// and the small branches they form, live where the contour bends sharply.
+    pub turn_per_plane: f64,
     /// Polyline samples of the contour used for seeding (0 picks from the spline size).
     pub seed_samples: usize,
     /// Cap on the total number of continuation steps over all branches.
@@ -365,7 +369,8 @@ pub struct TraceOptions {
 impl Default for TraceOptions {
     fn default() -> Self {
         Self {
-            seed_planes: 64,
+            seed_planes: 32,
+            turn_per_plane: 0.3,
             seed_samples: 0,
             max_steps: 2_000_000,
         }
@@ -373,6 +378,52 @@ impl Default for TraceOptions {
 }
 
 const PLANE_OFFSET: f64 = 0.381_966_011_250_105;
+
+/// The seed planes: [`TraceOptions::seed_planes`] evenly spaced ones, and more where the
+/// contour turns fast (see [`TraceOptions::turn_per_plane`]), sorted, in `[0, 1)`.
+fn seed_planes(contour: &Contour, options: &TraceOptions) -> Vec<f64> {
+    let kp = options.seed_planes.max(4);
+    let mut planes: Vec<f64> = (0..kp)
+        .map(|k| (k as f64 + PLANE_OFFSET) / kp as f64)
+        .collect();
+    let limit = options.turn_per_plane;
+    if limit > 0.0 && limit.is_finite() {
+        // walk the contour finely; wherever the tangent has turned by `limit` since the last
+        // plane, add one
+        let fine = 16 * contour.num_control_points().max(kp);
+        let mut next_even = 0usize;
+        let mut turned = 0.0;
+        let unit = |u: f64| {
+            let d = contour.derivative(u);
+            d / d.norm().max(f64::MIN_POSITIVE)
+        };
+        let mut prev = unit(0.0);
+        for j in 1..=fine {
+            let u = j as f64 / fine as f64;
+            let d = unit(u % 1.0);
+            // the angle between neighbouring unit tangents (steps are short: its sine, or a
+            // right angle where they turn past one)
+            let (sin, cos) = (prev.perp(&d).abs(), prev.dot(&d));
+            turned += if cos > 0.0 {
+                sin
+            } else {
+                std::f64::consts::PI - sin
+            };
+            prev = d;
+            while next_even < kp && planes[next_even] <= u {
+                next_even += 1;
+                turned = 0.0;
+            }
+            if turned > limit {
+                planes.push(u % 1.0);
+                turned = 0.0;
+            }
+        }
+        planes.sort_by(f64::total_cmp);
+        planes.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+    }
+    planes
+}
 
 fn make_node(m: &Manifold<'_>, x: X3, t: X3, theta_prev: Option<f64>) -> Node {
     node_at(&m.eval(&x), x, t, theta_prev)
@@ -444,7 +495,8 @@ enum End {
 
 struct Tracer<'a> {
     m: Manifold<'a>,
-    kp: usize,
+    /// Seed planes `x1 = planes[k]`, sorted, in `[0, 1)`.
+    planes: Vec<f64>,
     seeds: Vec<Vec<(X3, bool)>>,
     h_max: f64,
     h_min: f64,
@@ -454,12 +506,20 @@ struct Tracer<'a> {
 }
 
 impl Tracer<'_> {
+    /// Planes are numbered along the unwrapped parameter: plane `q` is
+    /// `planes[q mod P]` plus `q div P` whole turns.
     fn plane_value(&self, q: i64) -> f64 {
-        (q as f64 + PLANE_OFFSET) / self.kp as f64
+        let kp = self.planes.len() as i64;
+        q.div_euclid(kp) as f64 + self.planes[q.rem_euclid(kp) as usize]
     }
 
+    /// Number of the last plane at or below `v` (one below the first plane of the turn if
+    /// none of that turn is).
     fn plane_index(&self, v: f64) -> i64 {
-        crate::spline::fast_floor(v * self.kp as f64 - PLANE_OFFSET) as i64
+        let lap = crate::spline::fast_floor(v);
+        let f = v - lap;
+        let below = self.planes.partition_point(|&p| p <= f) as i64;
+        lap as i64 * self.planes.len() as i64 + below - 1
     }
 
     /// Walks from seed `start` along direction `t0`, marking the seeds it crosses.
@@ -571,7 +631,7 @@ impl Tracer<'_> {
                     // relabel so the crossing coordinate is x1: j=0 → id, j=2 → σ, j=1 → σ²
                     let shift = [0usize, 2, 1][j];
                     let zl = relabel_x(z, shift);
-                    let plane = q.rem_euclid(self.kp as i64) as usize;
+                    let plane = q.rem_euclid(self.planes.len() as i64) as usize;
                     let Some(idx) = self.seeds[plane].iter().position(|(s, _)| {
                         wrap_half(s[0] - zl[0]).abs() < 1e-9
                             && wrap_half(s[1] - zl[1]).abs() < 1e-7
@@ -720,7 +780,8 @@ fn on_branch(m: &Manifold<'_>, b: &Branch, x: &X3, reach: f64) -> bool {
 pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<Branch>> {
     let m = Manifold::new(contour);
     let mc = contour.num_control_points();
-    let kp = options.seed_planes.max(4);
+    let planes = seed_planes(contour, options);
+    let kp = planes.len();
     let samples = if options.seed_samples > 0 {
         options.seed_samples
     } else {
@@ -730,7 +791,7 @@ pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<B
     let seeds: Vec<Vec<(X3, bool)>> = (0..kp)
         .map(|k| {
             finder
-                .solutions(&m, (k as f64 + PLANE_OFFSET) / kp as f64)
+                .solutions(&m, planes[k])
                 .into_iter()
                 .map(|x| (x, false))
                 .collect()
@@ -742,7 +803,7 @@ pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<B
         .max(f64::MIN_POSITIVE);
     let mut tr = Tracer {
         m,
-        kp,
+        planes,
         seeds,
         h_max: 0.5 / mc as f64,
         h_min: 1e-11,

@@ -543,6 +543,12 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
             format!("must be finite and >= 0, got {}", options.min_depth),
         ));
     }
+    if !(options.turn_per_plane.is_finite() && options.turn_per_plane >= 0.0) {
+        return Err(Error::param(
+            "turn_per_plane",
+            format!("must be finite and >= 0, got {}", options.turn_per_plane),
+        ));
+    }
     if options.seed_planes < 4 {
         return Err(Error::param(
             "seed_planes",
@@ -562,6 +568,7 @@ pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions)
     let topts = TraceOptions {
         seed_planes: options.seed_planes,
         seed_samples: 0,
+        turn_per_plane: options.turn_per_plane,
         max_steps: options.max_steps,
     };
     let branches = trace_branches(work, &topts)?;

@@ -159,11 +159,16 @@ pub struct PlanOptions {
     /// of equal area) are merged into their neighbours: they are below the precision of any
     /// real contour and of the spline fit.
     pub min_depth: f64,
-    /// Number of seed planes `x1 = s_k` used to discover branches. A branch is found when
-    /// any of its three contact parameters crosses a plane; an island of inscribed triangles
-    /// whose three contacts each move less than `1 / seed_planes` of the parameter range is
+    /// Number of evenly spaced seed planes `x1 = s_k` used to discover branches. A branch
+    /// is found when any of its three contact parameters crosses a plane; a small branch
+    /// (an island) whose three contacts each stay between two neighbouring planes is
     /// missed. More planes cost time linearly.
     pub seed_planes: usize,
+    /// More seed planes where the contour turns fast: one wherever its tangent has turned
+    /// by this angle (radians) since the last plane; 0 adds none. Islands of small
+    /// triangles live where the outline bends sharply (corners, bumps, notches), so this
+    /// finds them at a fraction of the cost of more even planes.
+    pub turn_per_plane: f64,
     /// Cap on continuation steps over all branches.
     pub max_steps: usize,
     /// δ differences below this, relative to the contour's size, count as equal when
@@ -175,7 +180,8 @@ impl Default for PlanOptions {
     fn default() -> Self {
         Self {
             min_depth: 1e-6,
-            seed_planes: 64,
+            seed_planes: 32,
+            turn_per_plane: 0.3,
             max_steps: 2_000_000,
             flat_tolerance: 1e-5,
         }
