@@ -68,10 +68,20 @@ fn basis_d2(u: f64) -> [f64; 4] {
     [1.0 - u, 3.0 * u - 2.0, 1.0 - 3.0 * u, u]
 }
 
+#[cold]
+#[inline(never)]
+fn unreachable_span() -> ! {
+    // a span index is always below the number of control points (see `locate`)
+    panic!("spline span out of range")
+}
+
 /// A uniform periodic cubic B-spline curve in the plane.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PeriodicSpline {
-    ctrl: Vec<Vec2>,
+    /// The control points padded for wrap-around: `c_{M−1}, c_0, …, c_{M−1}, c_0, c_1`, so
+    /// that the four points of span `i` are `ext[i..i + 4]` (no index arithmetic modulo M
+    /// on the hot path).
+    ext: Vec<Vec2>,
 }
 
 impl PeriodicSpline {
@@ -96,31 +106,42 @@ impl PeriodicSpline {
         {
             return Err(Error::non_finite("control_points", i));
         }
-        Ok(Self { ctrl })
+        Ok(Self::padded(&ctrl))
+    }
+
+    /// The spline of at least 4 control points (checked by the caller).
+    fn padded(ctrl: &[Vec2]) -> Self {
+        let m = ctrl.len();
+        let mut ext = Vec::with_capacity(m + 3);
+        ext.push(ctrl[m - 1]);
+        ext.extend_from_slice(&ctrl);
+        ext.push(ctrl[0]);
+        ext.push(ctrl[1]);
+        Self { ext }
     }
 
     /// Number of control points `M`.
     #[inline]
     pub fn len(&self) -> usize {
-        self.ctrl.len()
+        self.ext.len() - 3
     }
 
     /// Always false: a spline has at least 4 control points.
     #[inline]
     pub fn is_empty(&self) -> bool {
-        self.ctrl.is_empty()
+        self.len() == 0
     }
 
     /// The control points.
     #[inline]
     pub fn control_points(&self) -> &[Vec2] {
-        &self.ctrl
+        &self.ext[1..self.ext.len() - 2]
     }
 
     /// Span index and local coordinate of parameter `x` (taken modulo 1).
     #[inline(always)]
     fn locate(&self, x: f64) -> (usize, f64) {
-        let m = self.ctrl.len();
+        let m = self.len();
         let xw = if (0.0..1.0).contains(&x) {
             x
         } else {
@@ -131,14 +152,23 @@ impl PeriodicSpline {
         (i, s - i as f64)
     }
 
+    /// The four control points of span `i`: `c_{i−1}, c_i, c_{i+1}, c_{i+2}` (modulo M).
+    #[inline(always)]
+    fn span(&self, i: usize) -> &[Vec2; 4] {
+        // `locate` keeps i < M, and `ext` holds M + 3 points
+        match self.ext[i..].first_chunk::<4>() {
+            Some(c) => c,
+            None => unreachable_span(),
+        }
+    }
+
     #[inline(always)]
     fn blend(&self, i: usize, w: &[f64; 4]) -> Vec2 {
-        let m = self.ctrl.len();
-        // indices i-1, i, i+1, i+2 modulo m
-        let i0 = if i == 0 { m - 1 } else { i - 1 };
-        let i2 = if i + 1 >= m { i + 1 - m } else { i + 1 };
-        let i3 = if i + 2 >= m { i + 2 - m } else { i + 2 };
-        self.ctrl[i0] * w[0] + self.ctrl[i] * w[1] + self.ctrl[i2] * w[2] + self.ctrl[i3] * w[3]
+        let c = self.span(i);
+        Vec2::new(
+            c[0].x * w[0] + c[1].x * w[1] + c[2].x * w[2] + c[3].x * w[3],
+            c[0].y * w[0] + c[1].y * w[1] + c[2].y * w[2] + c[3].y * w[3],
+        )
     }
 
     /// Point `C(x)`.
@@ -152,14 +182,14 @@ impl PeriodicSpline {
     #[inline]
     pub fn d1(&self, x: f64) -> Vec2 {
         let (i, u) = self.locate(x);
-        self.blend(i, &basis_d1(u)) * self.ctrl.len() as f64
+        self.blend(i, &basis_d1(u)) * self.len() as f64
     }
 
     /// Point and first derivative.
     #[inline]
     pub fn eval1(&self, x: f64) -> (Vec2, Vec2) {
         let (i, u) = self.locate(x);
-        let m = self.ctrl.len() as f64;
+        let m = self.len() as f64;
         (self.blend(i, &basis(u)), self.blend(i, &basis_d1(u)) * m)
     }
 
@@ -167,7 +197,7 @@ impl PeriodicSpline {
     #[inline]
     pub fn eval2(&self, x: f64) -> (Vec2, Vec2, Vec2) {
         let (i, u) = self.locate(x);
-        let m = self.ctrl.len() as f64;
+        let m = self.len() as f64;
         (
             self.blend(i, &basis(u)),
             self.blend(i, &basis_d1(u)) * m,
@@ -191,7 +221,7 @@ impl PeriodicSpline {
             0.478_628_670_499_366,
             0.236_926_885_056_189,
         ];
-        let m = self.ctrl.len();
+        let m = self.len();
         let mut total = 0.0;
         for i in 0..m {
             for (n, w) in NODES.iter().zip(WEIGHTS.iter()) {
@@ -208,10 +238,14 @@ impl PeriodicSpline {
     pub fn signed_area(&self) -> f64 {
         const NODES: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
         const WEIGHTS: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
-        let m = self.ctrl.len();
+        let m = self.len();
         // Translate to the control-point centroid first: the area is translation-invariant and
         // this keeps the products well scaled for coordinates far from the origin.
-        let centre = self.ctrl.iter().fold(Vec2::zeros(), |a, c| a + c) / m as f64;
+        let centre = self
+            .control_points()
+            .iter()
+            .fold(Vec2::zeros(), |a, c| a + c)
+            / m as f64;
         let mut total = 0.0;
         for i in 0..m {
             for (n, w) in NODES.iter().zip(WEIGHTS.iter()) {
@@ -242,8 +276,12 @@ impl PeriodicSpline {
             0.478_628_670_499_366,
             0.236_926_885_056_189,
         ];
-        let m = self.ctrl.len();
-        let centre = self.ctrl.iter().fold(Vec2::zeros(), |a, c| a + c) / m as f64;
+        let m = self.len();
+        let centre = self
+            .control_points()
+            .iter()
+            .fold(Vec2::zeros(), |a, c| a + c)
+            / m as f64;
         let (mut area, mut mx, mut my) = (0.0, 0.0, 0.0);
         for i in 0..m {
             for (n, w) in NODES.iter().zip(WEIGHTS.iter()) {
@@ -263,10 +301,10 @@ impl PeriodicSpline {
     pub fn reversed(&self) -> Self {
         // With the index convention of `blend`, reversing the control sequence maps the point
         // near c_i at x = i/M to x = (M - i)/M, i.e. C_rev(x) = C(-x).
-        let mut ctrl = self.ctrl.clone();
+        let mut ctrl = self.control_points().to_vec();
         ctrl.reverse();
         ctrl.rotate_right(1);
-        Self { ctrl }
+        Self::padded(&ctrl)
     }
 }
 

@@ -531,7 +531,6 @@ impl Tracer<'_> {
         let (k0, s0) = start;
         let x0 = self.seeds[k0][s0].0;
         let mut nodes = vec![make_node(&self.m, x0, t0, None)];
-        let mut period: Option<usize> = None;
         let mut h = self.h_max;
         // the direction in which the walk leaves the start's plane
         let start_dir = t0[0] >= 0.0;
@@ -550,7 +549,7 @@ impl Tracer<'_> {
             }
             let cur = nodes[nodes.len() - 1];
             if cur.delta < DELTA_FLOOR && nodes.len() > 1 {
-                return Ok((nodes, End::Floor, period));
+                return Ok((nodes, End::Floor, None));
             }
             // a triangle's vertices move at most a fraction of its size per step: small
             // triangles (near sharp tips) take small steps and cannot jump to a neighbouring
@@ -649,17 +648,29 @@ impl Tracer<'_> {
                             // back at the start: close the loop exactly there, with the start
                             // node's data (whole turns of the parameters added)
                             nodes.push(closing_node(&nodes[0], &z, cur.theta));
-                            return Ok((nodes, End::Closed, period));
+                            return Ok((nodes, End::Closed, None));
                         }
                         continue;
                     }
                     let key = (plane, idx, shift, dir);
                     if let Some(&(_, at)) = met.iter().find(|(k, _)| *k == key) {
-                        return Ok((nodes, End::Cycle(at), period));
+                        return Ok((nodes, End::Cycle(at), None));
                     }
                     met.push((key, nodes.len()));
-                    if is_start && period.is_none() {
-                        period = Some(nodes.len());
+                    if is_start && shift != 0 {
+                        // The walk has reached its start relabelled: the branch maps to
+                        // itself under relabelling, and the rest of the loop is this third
+                        // relabelled twice more. Every seed plane has been crossed by one of
+                        // the three coordinates on the way, so every seed of the branch is
+                        // marked already.
+                        let r = (3 - shift) % 3;
+                        let th_z = cur.theta + wrap_pi(theta_of(&self.m.eval(&z).p) - cur.theta);
+                        let third = nodes.len();
+                        return Ok((
+                            relabelled_loop(nodes, &z, r, th_z),
+                            End::Closed,
+                            Some(third),
+                        ));
                     }
                 }
             }
@@ -680,7 +691,7 @@ impl Tracer<'_> {
                 if gap < 1e-2 * dd.sqrt().max(1e-12) && along > 0.9 {
                     let z = [0, 1, 2].map(|k| x0[k] + off[k]);
                     nodes.push(closing_node(&nodes[0], &z, cur.theta));
-                    return Ok((nodes, End::Closed, period));
+                    return Ok((nodes, End::Closed, None));
                 }
             }
             nodes.push(node);
@@ -689,6 +700,33 @@ impl Tracer<'_> {
             }
         }
     }
+}
+
+/// The whole loop of a branch that maps to itself under relabelling, from its first third:
+/// `nodes` from the start to just before `z`, the start relabelled by σ^r (plus whole turns
+/// of the parameters), where θ is `th_z`. The map `x ↦ σ^r(x) + w` carries the start to
+/// `z`, each third of the loop to the next, and the start to itself after three thirds.
+fn relabelled_loop(mut nodes: Vec<Node>, z: &X3, r: usize, th_z: f64) -> Vec<Node> {
+    let first = nodes[0];
+    let s = relabel_x(first.x, r);
+    let w = [0, 1, 2].map(|k| (z[k] - s[k]).round());
+    let dtheta = th_z - first.theta;
+    let third = nodes.len();
+    nodes.reserve(2 * third + 1);
+    for copy in 1..=3 {
+        let count = if copy == 3 { 1 } else { third };
+        for i in 0..count {
+            let n = nodes[(copy - 1) * third + i];
+            let x = relabel_x(n.x, r);
+            nodes.push(Node {
+                x: [0, 1, 2].map(|k| x[k] + w[k]),
+                t: relabel_x(n.t, r),
+                theta: n.theta + dtheta,
+                ..n
+            });
+        }
+    }
+    nodes
 }
 
 /// The nodes of a walk that did not close, in reverse order of travel (tangents and slopes
