@@ -381,26 +381,27 @@ const PLANE_OFFSET: f64 = 0.381_966_011_250_105;
 
 /// The seed planes: [`TraceOptions::seed_planes`] evenly spaced ones, and more where the
 /// contour turns fast (see [`TraceOptions::turn_per_plane`]), sorted, in `[0, 1)`.
-fn seed_planes(contour: &Contour, options: &TraceOptions) -> Vec<f64> {
+/// `tangents` are the contour's derivatives at evenly spaced parameters.
+fn seed_planes(tangents: &[Vec2], options: &TraceOptions) -> Vec<f64> {
     let kp = options.seed_planes.max(4);
     let mut planes: Vec<f64> = (0..kp)
         .map(|k| (k as f64 + PLANE_OFFSET) / kp as f64)
         .collect();
     let limit = options.turn_per_plane;
     if limit > 0.0 && limit.is_finite() {
-        // walk the contour finely; wherever the tangent has turned by `limit` since the last
+        // walk along the contour; wherever the tangent has turned by `limit` since the last
         // plane, add one
-        let fine = 16 * contour.num_control_points().max(kp);
+        let fine = tangents.len();
         let mut next_even = 0usize;
         let mut turned = 0.0;
-        let unit = |u: f64| {
-            let d = contour.derivative(u);
+        let unit = |j: usize| {
+            let d = tangents[j % fine];
             d / d.norm().max(f64::MIN_POSITIVE)
         };
-        let mut prev = unit(0.0);
+        let mut prev = unit(0);
         for j in 1..=fine {
             let u = j as f64 / fine as f64;
-            let d = unit(u % 1.0);
+            let d = unit(j);
             // the angle between neighbouring unit tangents (steps are short: its sine, or a
             // right angle where they turn past one)
             let (sin, cos) = (prev.perp(&d).abs(), prev.dot(&d));
@@ -818,7 +819,12 @@ fn on_branch(m: &Manifold<'_>, b: &Branch, x: &X3, reach: f64) -> bool {
 pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<Branch>> {
     let m = Manifold::new(contour);
     let mc = contour.num_control_points();
-    let planes = seed_planes(contour, options);
+    // derivatives at eight points a span: the fastest speed bounds the step, the turning
+    // places seed planes
+    let tangents: Vec<Vec2> = (0..8 * mc)
+        .map(|k| contour.derivative(k as f64 / (8 * mc) as f64))
+        .collect();
+    let planes = seed_planes(&tangents, options);
     let kp = planes.len();
     let samples = if options.seed_samples > 0 {
         options.seed_samples
@@ -835,8 +841,9 @@ pub fn trace_branches(contour: &Contour, options: &TraceOptions) -> Result<Vec<B
                 .collect()
         })
         .collect();
-    let max_speed = (0..4 * mc)
-        .map(|k| contour.derivative(k as f64 / (4 * mc) as f64).norm())
+    let max_speed = tangents
+        .iter()
+        .map(|d| d.norm())
         .fold(0.0f64, f64::max)
         .max(f64::MIN_POSITIVE);
     let mut tr = Tracer {
