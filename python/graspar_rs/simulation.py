@@ -25,7 +25,7 @@ from .viewpoint import (
     LoopResult,
     MeshViewSource,
     ViewpointLoop,
-    _check_rotation,
+    check_rotation,
     attractive_region_map,
     rotation_about,
     rotation_from_view,
@@ -137,7 +137,7 @@ class FakeCamera:
         seed: int = 0,
     ) -> None:
         self.mesh = mesh
-        self.rotation = np.eye(3) if rotation is None else _check_rotation(rotation)
+        self.rotation = np.eye(3) if rotation is None else check_rotation(rotation)
         self.size = int(size)
         # by default the image holds the mesh's bounding sphere about the origin in every view
         reach = float(np.linalg.norm(np.asarray(mesh.vertices), axis=1).max())

@@ -1,0 +1,395 @@
+"""Local models of δ over view directions around one view, and the certificate built on them.
+
+Data. Every view of one tracked bowl gives, in the tangent chart of the view sphere at a
+centre view (:class:`~graspar_rs.viewpoint.rotations.Chart`), a point ``r`` (radians), the
+bowl's δ there and the exact gradient ``∂δ/∂r`` (:func:`graspar_rs.delta_gradient`, design
+note §4), moved into the chart. The centre's own δ and gradient are exact.
+
+Two models (both checked against the data they are built from):
+
+- **quadratic** ``q(r) = δ₀ + g₀·r + ½ rᵀHr``: ``H`` is fitted by least squares to the other
+  views' gradients (``H r_i ≈ g_i − g₀``, two equations each) and values. Two views in
+  independent directions determine ``H`` with one equation to spare; the worst misfit, in δ
+  units, is the model's *margin*.
+- **cutting planes** ``m(r) = max_i δ_i + g_i·(r − r_i)``: a lower bound of δ wherever δ is
+  convex, kinks included (a face of a faceted object turning edge-on makes δ a maximum of
+  smooth pieces). Its margin is the *convexity defect*, the most any view lies below
+  another's tangent plane; it needs views surrounding the centre.
+
+The certificate of a view: the lowest value the better-fitting model allows within the
+radius, less its margin, is no more than ``tolerance · δ`` below δ there, no view of the
+bowl within the radius is lower than that, and the model's lowest point lies inside the
+radius (or is no deeper than a quarter of the tolerance), so that the bottom is not still
+further on.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from .records import Certificate, View
+from .rotations import Chart
+
+__all__ = ["LocalCheck", "Proposal", "Sample", "check", "propose", "samples"]
+
+#: fraction of the radius a view must be from the centre to tell the model something
+MIN_SPREAD = 0.25
+#: a model may misfit its own data by this fraction of the tolerance
+FIT_FRACTION = 0.5
+#: the models use the bowl's views within this many radii of the centre
+REACH = 2.0
+#: the least downward curvature the cutting planes allow for (δ per radian²)
+MIN_CONCAVITY = 0.3
+#: the cutting planes allow for this multiple of the downward curvature the data show
+CONCAVITY_SAFETY = 1.5
+#: the quadratic's lowest point must lie this far inside the radius
+SETTLED = 0.75
+
+
+@dataclass(frozen=True)
+class Sample:
+    view: View
+    r: np.ndarray
+    delta: float
+    grad: np.ndarray
+
+    @property
+    def feasible(self) -> bool:
+        return self.view.feasible
+
+    @property
+    def distance(self) -> float:
+        return float(np.linalg.norm(self.r))
+
+
+def samples(chart: Chart, views: Sequence[View]) -> List[Sample]:
+    """The views (with a tracked grasp and a gradient) as chart points."""
+    out = []
+    for v in views:
+        if v.grasp is None or v.gradient is None or not math.isfinite(v.delta):
+            continue
+        out.append(Sample(v, chart.coords(v.direction), float(v.delta), chart.gradient(v.pose, v.gradient)))
+    return out
+
+
+# ---------------------------------------------------------------------- the two models
+
+
+@dataclass(frozen=True)
+class Quadratic:
+    delta: float
+    g: np.ndarray
+    H: np.ndarray
+    #: worst misfit at the data, δ units
+    margin: float
+    #: the data alone determine H (views in two independent directions)
+    determined: bool
+
+    def value(self, r: np.ndarray) -> float:
+        return float(self.delta + self.g @ r + 0.5 * r @ self.H @ r)
+
+
+def fit_quadratic(
+    center: Sample,
+    others: Sequence[Sample],
+    prior: Optional[np.ndarray] = None,
+    prior_weight: float = 0.0,
+    scale: float = 1.0,
+    weights: Optional[Sequence[float]] = None,
+) -> Quadratic:
+    """``H`` (symmetric) from the others' gradients and values; ``prior`` (2 × 2) pulls the
+    directions the data leave open, with weight ``prior_weight`` (δ units at distance
+    ``scale``)."""
+    rows: List[List[float]] = []
+    rhs: List[float] = []
+    g0 = center.grad
+    for k, s in enumerate(others):
+        x, y = s.r
+        u = 1.0 if weights is None else weights[k]
+        w = u * s.distance  # gradient misfit times distance: δ units
+        dg = s.grad - g0
+        rows += [[w * x, w * y, 0.0], [0.0, w * x, w * y]]
+        rhs += [w * dg[0], w * dg[1]]
+        rows.append([0.5 * u * x * x, u * x * y, 0.5 * u * y * y])
+        rhs.append(u * (s.delta - center.delta - float(g0 @ s.r)))
+    determined = _two_directions([s.r for s in others if s.distance > 0])
+    if prior is not None and prior_weight > 0:
+        w = prior_weight * scale * scale
+        rows += [[w, 0, 0], [0, w, 0], [0, 0, w]]
+        rhs += [w * prior[0, 0], w * prior[0, 1], w * prior[1, 1]]
+    if not rows:
+        H = np.zeros((2, 2)) if prior is None else np.array(prior, dtype=float)
+        return Quadratic(center.delta, g0, H, 0.0, False)
+    h, *_ = np.linalg.lstsq(np.array(rows), np.array(rhs), rcond=None)
+    H = np.array([[h[0], h[1]], [h[1], h[2]]])
+    q = Quadratic(center.delta, g0, H, 0.0, determined)
+    margin = 0.0
+    for s in others:
+        margin = max(margin, abs(q.value(s.r) - s.delta), 0.5 * s.distance * float(np.linalg.norm(g0 + H @ s.r - s.grad)))
+    return Quadratic(center.delta, g0, H, margin, determined)
+
+
+def _two_directions(rs: Sequence[np.ndarray], min_sin: float = 0.5) -> bool:
+    units = [r / np.linalg.norm(r) for r in rs]
+    for i in range(len(units)):
+        for j in range(i + 1, len(units)):
+            if abs(units[i][0] * units[j][1] - units[i][1] * units[j][0]) >= min_sin:
+                return True
+    return False
+
+
+def largest_gap(rs: Sequence[np.ndarray]) -> Tuple[float, float]:
+    """The largest angular gap between the directions of ``rs`` and its bisector's angle
+    (2π and 0 for no direction)."""
+    if not rs:
+        return 2 * math.pi, 0.0
+    a = np.sort(np.array([math.atan2(r[1], r[0]) for r in rs]))
+    gaps = np.diff(np.r_[a, a[0] + 2 * math.pi])
+    k = int(np.argmax(gaps))
+    return float(gaps[k]), float(a[k] + 0.5 * gaps[k])
+
+
+def quadratic_min_on_disk(g: np.ndarray, H: np.ndarray, radius: float) -> Tuple[float, np.ndarray]:
+    """``min g·r + ½ rᵀHr`` over ``|r| ≤ radius`` and where (the 2D trust-region problem,
+    solved on the boundary by a dense scan refined by golden sections)."""
+    best_v, best_r = 0.0, np.zeros(2)
+    w = np.linalg.eigvalsh(H)
+    if w[0] > 0:
+        r = -np.linalg.solve(H, g)
+        if np.linalg.norm(r) <= radius:
+            v = float(g @ r + 0.5 * r @ H @ r)
+            if v < best_v:
+                best_v, best_r = v, r
+
+    def f(phi: float) -> float:
+        r = radius * np.array([math.cos(phi), math.sin(phi)])
+        return float(g @ r + 0.5 * r @ H @ r)
+
+    phis = np.linspace(0.0, 2 * math.pi, 361)[:-1]
+    R = radius * np.c_[np.cos(phis), np.sin(phis)]
+    vals = R @ g + 0.5 * np.einsum("ij,jk,ik->i", R, H, R)
+    k = int(np.argmin(vals))
+    lo, hi = phis[k] - math.pi / 180, phis[k] + math.pi / 180
+    gr = (math.sqrt(5) - 1) / 2
+    for _ in range(40):
+        m1, m2 = hi - gr * (hi - lo), lo + gr * (hi - lo)
+        if f(m1) < f(m2):
+            hi = m2
+        else:
+            lo = m1
+    phi = 0.5 * (lo + hi)
+    v = min(f(phi), float(vals[k]))
+    if v < best_v:
+        best_v = v
+        best_r = radius * np.array([math.cos(phi), math.sin(phi)]) if f(phi) <= vals[k] else R[k]
+    return best_v, best_r
+
+
+def concavity(ss: Sequence[Sample]) -> float:
+    """The largest curvature of δ downwards that the data show: ``2 (l_i(r_j) − δ_j) / |r_j − r_i|²``
+    over pairs, ``l_i`` the tangent plane at view ``i`` (δ per radian²; 0 for convex data)."""
+    worst = 0.0
+    for s in ss:
+        for t in ss:
+            if s is t:
+                continue
+            d = t.r - s.r
+            dd = float(d @ d)
+            if dd < 1e-12:
+                continue
+            worst = max(worst, 2.0 * (s.delta + float(s.grad @ d) - t.delta) / dd)
+    return worst
+
+
+def planes_bound(ss: Sequence[Sample], mu: float, pts: np.ndarray) -> np.ndarray:
+    """``max_i δ_i + g_i·(r − r_i) − ½ μ |r − r_i|²`` at each row of ``pts``: a lower bound of
+    δ wherever δ curves downwards by no more than ``μ`` (kinks upwards allowed)."""
+    r = np.array([s.r for s in ss])
+    g = np.array([s.grad for s in ss])
+    d = np.array([s.delta for s in ss])
+    diff = pts[:, None, :] - r[None, :, :]
+    vals = d[None, :] + np.einsum("mkj,kj->mk", diff, g) - 0.5 * mu * np.einsum("mkj,mkj->mk", diff, diff)
+    return vals.max(axis=1)
+
+
+def bound_min_on_disk(ss: Sequence[Sample], mu: float, radius: float) -> Tuple[float, np.ndarray]:
+    """The lowest :func:`planes_bound` within ``radius`` and where: a polar grid (radius/24
+    by 3.75°), the best grid points refined by a shrinking pattern search."""
+    rad = np.linspace(0.0, radius, 25)
+    ang = np.linspace(0.0, 2 * math.pi, 97)[:-1]
+    pts = np.vstack([np.zeros((1, 2))] + [rr * np.c_[np.cos(ang), np.sin(ang)] for rr in rad[1:]])
+    vals = planes_bound(ss, mu, pts)
+    order = np.argsort(vals)[:6]
+    best_v, best_r = float(vals[order[0]]), pts[order[0]]
+    moves = np.array([[1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [1, -1], [-1, 1], [-1, -1]], dtype=float) / math.sqrt(2)
+    for k in order:
+        r, v, h = pts[k].copy(), float(vals[k]), radius / 24
+        while h > radius * 1e-4:
+            cand = r[None, :] + h * moves
+            norms = np.linalg.norm(cand, axis=1)
+            cand = np.where((norms > radius)[:, None], cand * (radius / np.maximum(norms, 1e-300))[:, None], cand)
+            cv = planes_bound(ss, mu, cand)
+            j = int(np.argmin(cv))
+            if cv[j] < v:
+                r, v = cand[j], float(cv[j])
+            else:
+                h *= 0.5
+        if v < best_v:
+            best_v, best_r = v, r
+    return best_v, best_r
+
+
+# ---------------------------------------------------------------------- the check
+
+
+@dataclass(frozen=True)
+class LocalCheck:
+    """Everything the certificate of one view found, for the certificate and for choosing
+    where to look next."""
+
+    certificate: Certificate
+    #: the quadratic model has data in two directions and fits them
+    quadratic_fits: bool
+    #: the views around the centre leave no angular gap of 150° or more
+    surrounded: bool
+    #: a view of the bowl within the radius lies lower than the tolerance allows; ``lower_trap``
+    #: when that view's bowl is a trap or outside the gripper's limits
+    lower: bool
+    lower_trap: bool
+    #: where the lowest δ within the radius may be: the quadratic's minimiser when it fits,
+    #: else the weakest point of the cutting planes' bound (chart of the centre)
+    where: np.ndarray
+    #: the model's drop (δ units) from the centre to ``where``
+    drop: float
+
+
+def check(center: View, chain: Sequence[View], radius: float, tolerance: float) -> LocalCheck:
+    """Certificate of ``center`` from the views ``chain`` of its bowl (see the module notes)."""
+    chart = Chart(center.direction)
+    pts = samples(chart, [center] + [v for v in chain if v is not center])
+    c, others = pts[0], [s for s in pts[1:] if 1e-6 < s.distance <= REACH * radius]
+    d0 = c.delta
+    allowed = tolerance * d0
+    spread = [s for s in others if s.distance >= MIN_SPREAD * radius]
+    gap, _ = largest_gap([s.r for s in spread])
+    surrounded = gap < math.radians(150.0)
+    near = [s for s in others if s.distance <= radius]
+    lower_views = [s for s in near if s.delta < d0 - allowed]
+    lower = bool(lower_views)
+    lower_trap = any(not s.feasible for s in lower_views)
+
+    quad = fit_quadratic(c, others)
+    qv, qr = quadratic_min_on_disk(c.grad, quad.H, radius)
+    q_fits = quad.determined and quad.margin <= FIT_FRACTION * allowed
+    q_bound = d0 + qv - quad.margin
+
+    planes = [c] + others
+    mu = max(MIN_CONCAVITY * d0, CONCAVITY_SAFETY * concavity(planes))
+    pv, pr = bound_min_on_disk(planes, mu, radius)
+    p_ok = surrounded
+
+    method, bound, margin, where = "none", -math.inf, math.inf, pr
+    if q_fits and (not p_ok or q_bound >= pv):
+        method, bound, margin, where = "quadratic", q_bound, quad.margin, qr
+    elif p_ok:
+        method, bound, margin, where = "cutting-planes", pv, 0.0, pr
+    minimiser = float(np.linalg.norm(where))
+    # the quadratic's lowest point on the rim of the disk: the bottom lies further on
+    settled = method != "quadratic" or minimiser <= SETTLED * radius or -qv <= 0.25 * allowed
+    passed = method != "none" and bound >= d0 - allowed and not lower and settled and center.feasible
+    if passed:
+        detail = ""
+    elif not center.feasible:
+        detail = "the view's tracked grasp is not feasible within the gripper's limits"
+    elif lower:
+        detail = "a view of the bowl within the radius is lower" + (" and a trap or outside the limits" if lower_trap else "")
+    elif method == "none":
+        why = "views in two directions" if not quad.determined else f"a quadratic misfit of {quad.margin / d0:.2%}"
+        detail = f"no model: {why}, and views all around for the cutting planes"
+    elif bound < d0 - allowed:
+        detail = f"the {method} model allows δ {100 * (d0 - bound) / d0:.2f} % lower within the radius"
+    else:
+        detail = f"the quadratic model's lowest point is at the radius ({math.degrees(minimiser):.1f}°): the bottom lies further on"
+    cert = Certificate(
+        passed=passed,
+        method=method,
+        radius=radius,
+        tolerance=tolerance,
+        delta=d0,
+        bound=bound,
+        margin=margin,
+        minimiser_angle=minimiser,
+        views=tuple([center.index] + [s.view.index for s in others]),
+        detail=detail,
+    )
+    drop = d0 - (d0 + qv if method == "quadratic" else pv)
+    return LocalCheck(cert, q_fits, surrounded, lower, lower_trap, where, drop)
+
+
+# ---------------------------------------------------------------------- the next step
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """Where the model puts the lowest δ within the trust radius, in the centre's chart."""
+
+    r: np.ndarray
+    #: δ at the centre less the model's value at ``r``
+    drop: float
+    model: str
+    #: the fitted curvature (prior for the next centre)
+    H: np.ndarray
+
+
+def propose(center: View, chain: Sequence[View], trust: float, reach: float, prior: np.ndarray) -> Proposal:
+    """The lowest point within ``trust`` of ``center`` of one of two models of the bowl's
+    views within ``3 · reach``: the quadratic fitted to them (nearer views weighted more,
+    ``exp(-(|r| / reach)²)``; ``prior`` filling the directions they leave open), or, when
+    they are convex but not quadratic (a kinked valley), the cutting planes of the views
+    within ``reach``."""
+    chart = Chart(center.direction)
+    pts = samples(chart, [center] + [v for v in chain if v is not center])
+    c, others = pts[0], [s for s in pts[1:] if 1e-6 < s.distance <= 3.0 * reach]
+    weights = [math.exp(-((s.distance / reach) ** 2)) for s in others]
+    quad = fit_quadratic(c, others, prior=prior, prior_weight=0.05, scale=1.0, weights=weights)
+    local = [c] + [s for s in others if s.distance <= reach]
+    local_quad = fit_quadratic(c, local[1:])
+    if len(local) >= 2 and concavity_defect(local) < local_quad.margin:
+        pv, pr = bound_min_on_disk(local, 0.0, trust)
+        if c.delta - pv > 0.0:
+            return Proposal(pr, c.delta - pv, "cutting-planes", quad.H)
+    v, r = quadratic_min_on_disk(c.grad, quad.H, trust)
+    return Proposal(r, -v, "quadratic", quad.H)
+
+
+def concavity_defect(ss: Sequence[Sample]) -> float:
+    """The most any view lies below another's tangent plane (δ units; 0 for convex data)."""
+    worst = 0.0
+    for s in ss:
+        for t in ss:
+            if s is not t:
+                worst = max(worst, s.delta + float(s.grad @ (t.r - s.r)) - t.delta)
+    return worst
+
+
+def weakest_point(center: View, chain: Sequence[View], radius: float, ring: float, keep_away: float) -> np.ndarray:
+    """Where on the circle of radius ``ring`` around ``center`` the cutting planes' bound is
+    lowest, at least ``keep_away`` from every view of the bowl (chart of the centre): the
+    probe that tells the certificate most."""
+    chart = Chart(center.direction)
+    pts = samples(chart, [center] + [v for v in chain if v is not center])
+    planes = [pts[0]] + [s for s in pts[1:] if 1e-6 < s.distance <= REACH * radius]
+    mu = max(MIN_CONCAVITY * pts[0].delta, CONCAVITY_SAFETY * concavity(planes))
+    ang = np.linspace(0.0, 2 * math.pi, 73)[:-1]
+    cand = ring * np.c_[np.cos(ang), np.sin(ang)]
+    seen = np.array([chart.coords(v.direction) for v in chain] + [np.zeros(2)])
+    dist = np.linalg.norm(cand[:, None, :] - seen[None, :, :], axis=2).min(axis=1)
+    vals = planes_bound(planes, mu, cand)
+    vals = np.where(dist >= keep_away, vals, np.inf)
+    if not np.isfinite(vals).any():
+        return cand[int(np.argmax(dist))]
+    return cand[int(np.argmin(vals))]

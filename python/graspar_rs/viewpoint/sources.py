@@ -1,0 +1,236 @@
+"""View sources: what the loop looks through and moves (design note §5).
+
+:class:`ViewSource` states everything the loop calls on a source. Two are provided: a mesh
+(:class:`MeshViewSource`, the exact orthographic silhouette and rim depth: simulation) and a
+pair of callables around a real camera and robot (:class:`CallbackViewSource`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Optional, Protocol, Tuple, Union, runtime_checkable
+
+import numpy as np
+
+from .._core import (
+    Contacts3D,
+    Contour,
+    Grasp2D,
+    InvalidInputError,
+    Mesh,
+    Silhouette,
+    contacts_3d,
+    silhouette,
+)
+from .rotations import check_rotation, rotation_about
+
+__all__ = ["CallbackViewSource", "MeshViewSource", "Observation", "ResettableViewSource", "ViewSource"]
+
+
+@dataclass
+class Observation:
+    """What a view source sees in one view: the contour in gripper-plane coordinates and the
+    rim depth of the object above given plane points."""
+
+    contour: Contour
+    depth: Callable[[np.ndarray], np.ndarray]
+    silhouette: Optional[Silhouette] = None
+    image: Optional[np.ndarray] = None
+
+    def contacts(self, grasp: Grasp2D) -> Contacts3D:
+        """The three rim contacts behind ``grasp`` (design note §4, "Contacts")."""
+        if self.silhouette is not None:
+            return contacts_3d(grasp, self.silhouette)
+        xy = np.asarray(grasp.contacts, dtype=float)
+        z = np.asarray(self.depth(xy), dtype=float).reshape(-1)
+        if z.shape != (3,) or not np.all(np.isfinite(z)):
+            raise InvalidInputError(f"the depth function must give 3 finite depths for the 3 contacts, got {z!r}")
+        points = np.c_[xy, z]
+        normals = np.c_[np.asarray(grasp.normals), np.zeros(3)]
+        d = np.asarray(grasp.center)[None, :] - np.asarray(grasp.fingers)
+        directions = np.c_[d, np.zeros(3)]
+        return Contacts3D(points, normals, directions, center=np.asarray(grasp.center), delta=grasp.delta)
+
+
+@runtime_checkable
+class ViewSource(Protocol):
+    """Everything the loop calls on a source.
+
+    - ``observe() -> Observation``: look at the object from the current view. It may raise
+      (any :class:`Exception`: a contour that cannot be fitted, a camera that returned
+      nothing); the loop then observes again up to ``retries`` times and, if the view still
+      fails, records the error and carries on from another view. It never stops the loop.
+    - ``rotate(axis, angle) -> None``: turn the object by ``angle`` radians about the
+      horizontal gripper-frame unit ``axis`` relative to the camera, ``R ← Rot(axis, angle)·R``
+      (a camera orbiting a fixed object makes the opposite move). An exception here ends the
+      run with reason ``"view_failed"`` (the camera is somewhere unknown).
+
+    Optional, looked up with ``getattr`` (see :class:`ResettableViewSource`): ``reset(rotation)``,
+    called by ``run(initial_rotation)``, and ``rotation``, the current object → gripper
+    orientation, recorded in each :class:`View` when present. The loop keeps its own record
+    of the moves it made, so a source without ``rotation`` loses nothing but that record.
+    """
+
+    def observe(self) -> Observation: ...
+
+    def rotate(self, axis: np.ndarray, angle: float) -> None: ...
+
+
+@runtime_checkable
+class ResettableViewSource(ViewSource, Protocol):
+    """A source that can be put at a given orientation and reports its orientation."""
+
+    rotation: np.ndarray
+
+    def reset(self, rotation: Any) -> None: ...
+
+
+class MeshViewSource:
+    """Simulation: the exact orthographic silhouette of a mesh and its rim depth.
+
+    ``rotation`` (3 × 3, object → gripper) is the current orientation; :meth:`rotate` turns the
+    object as design note §4 says. ``smoothing`` and ``control_points`` go to the contour fit.
+    """
+
+    def __init__(
+        self,
+        mesh: Mesh,
+        rotation: Optional[Any] = None,
+        *,
+        smoothing: Optional[float] = None,
+        control_points: Optional[int] = None,
+    ) -> None:
+        if not isinstance(mesh, Mesh):
+            raise InvalidInputError(f"MeshViewSource needs a graspar_rs.Mesh, got {type(mesh).__name__}")
+        self.mesh = mesh
+        self.rotation = np.eye(3) if rotation is None else check_rotation(rotation)
+        self.smoothing = smoothing
+        self.control_points = control_points
+
+    def observe(self) -> Observation:
+        sil = silhouette(self.mesh, self.rotation)
+        contour = sil.contour(self.smoothing, control_points=self.control_points)
+        return Observation(contour=contour, depth=lambda p: np.atleast_1d(sil.depth_at(p)), silhouette=sil)
+
+    def rotate(self, axis: np.ndarray, angle: float) -> None:
+        self.rotation = rotation_about(axis, angle) @ self.rotation
+
+    def reset(self, rotation: Any) -> None:
+        self.rotation = check_rotation(rotation)
+
+
+Depth = Union[Callable[[np.ndarray], np.ndarray], np.ndarray, float]
+
+
+class CallbackViewSource:
+    """A real camera on a robot, through two callables.
+
+    ``observe()`` returns ``(view, depth)``:
+
+    - ``view``: a :class:`Contour`, an (N, 2) array of outline points in gripper-plane units, a
+      2D bool array (a mask) or a 2D numeric array (a grayscale image). Masks and images are
+      turned into contours with ``pixel_size``, ``origin``, ``threshold`` and ``bright_object``
+      (see :meth:`Contour.from_mask` for the pixel convention: pixel ``(row, col)`` sits at
+      ``origin + (col, row) · pixel_size``);
+    - ``depth``: the rim depth along ``Z_g`` of the object above plane points — a callable
+      taking a (k, 2) array and returning k depths, a 2D depth image on the same pixel grid
+      (sampled bilinearly), or a single number (one depth for every contact).
+
+    ``rotate(axis, angle)`` must move the camera so that the object turns by ``angle`` radians
+    about the horizontal gripper-frame ``axis`` relative to the camera (for a camera orbiting
+    a fixed object: ``Rot(axis, -angle)`` about the object's centre, in the camera's frame).
+    """
+
+    def __init__(
+        self,
+        observe: Callable[[], Tuple[Any, Depth]],
+        rotate: Callable[[np.ndarray, float], None],
+        *,
+        pixel_size: Union[float, Tuple[float, float]] = 1.0,
+        origin: Tuple[float, float] = (0.0, 0.0),
+        threshold: Optional[float] = None,
+        bright_object: Optional[bool] = None,
+        smoothing: Optional[float] = None,
+        control_points: Optional[int] = None,
+    ) -> None:
+        if not callable(observe) or not callable(rotate):
+            raise InvalidInputError("CallbackViewSource needs two callables: observe() and rotate(axis, angle)")
+        self._observe = observe
+        self._rotate = rotate
+        px = (float(pixel_size), float(pixel_size)) if np.isscalar(pixel_size) else tuple(map(float, pixel_size))  # type: ignore[arg-type]
+        if len(px) != 2 or not all(math.isfinite(v) and v > 0 for v in px):
+            raise InvalidInputError(f"pixel_size must be positive and finite, got {pixel_size!r}")
+        self.pixel_size: Tuple[float, float] = (px[0], px[1])
+        self.origin = (float(origin[0]), float(origin[1]))
+        self.threshold = threshold
+        self.bright_object = bright_object
+        self.smoothing = smoothing
+        self.control_points = control_points
+
+    def observe(self) -> Observation:
+        got = self._observe()
+        if not isinstance(got, tuple) or len(got) != 2:
+            raise InvalidInputError("observe() must return a pair (view, depth)")
+        view, depth = got
+        image = None
+        if isinstance(view, Contour):
+            contour = view
+        else:
+            arr = np.asarray(view)
+            if arr.ndim == 2 and arr.shape[1] == 2 and arr.dtype.kind == "f" and arr.shape[0] != 2:
+                contour = Contour.from_points(arr, smoothing=self.smoothing, control_points=self.control_points)
+            elif arr.ndim == 2 and arr.dtype == bool:
+                image = arr
+                contour = Contour.from_mask(
+                    arr, pixel_size=self.pixel_size, origin=self.origin, smoothing=self.smoothing, control_points=self.control_points
+                )
+            elif arr.ndim == 2:
+                image = arr
+                contour = Contour.from_image(
+                    arr,
+                    threshold=self.threshold,
+                    bright_object=self.bright_object,
+                    pixel_size=self.pixel_size,
+                    origin=self.origin,
+                    smoothing=self.smoothing,
+                    control_points=self.control_points,
+                )
+            else:
+                raise InvalidInputError(
+                    f"observe() returned a view of shape {arr.shape}: expected a Contour, (N, 2) points, a mask or an image"
+                )
+        return Observation(contour=contour, depth=self._depth_function(depth), image=image)
+
+    def _depth_function(self, depth: Depth) -> Callable[[np.ndarray], np.ndarray]:
+        if callable(depth):
+            return lambda p: np.asarray(depth(np.asarray(p, dtype=float)), dtype=float).reshape(-1)
+        arr = np.asarray(depth, dtype=float)
+        if arr.ndim == 0:
+            z0 = float(arr)
+            if not math.isfinite(z0):
+                raise InvalidInputError(f"depth must be finite, got {z0}")
+            return lambda p: np.full(np.asarray(p).reshape(-1, 2).shape[0], z0)
+        if arr.ndim != 2:
+            raise InvalidInputError(f"a depth image must be 2D, got shape {arr.shape}")
+        (px, py), (ox, oy) = self.pixel_size, self.origin
+        h, w = arr.shape
+
+        def sample(p: np.ndarray) -> np.ndarray:
+            p = np.asarray(p, dtype=float).reshape(-1, 2)
+            col = np.clip((p[:, 0] - ox) / px, 0.0, w - 1.0)
+            row = np.clip((p[:, 1] - oy) / py, 0.0, h - 1.0)
+            c0 = np.minimum(np.floor(col).astype(int), w - 2 if w > 1 else 0)
+            r0 = np.minimum(np.floor(row).astype(int), h - 2 if h > 1 else 0)
+            c1, r1 = np.minimum(c0 + 1, w - 1), np.minimum(r0 + 1, h - 1)
+            fc, fr = col - c0, row - r0
+            top = arr[r0, c0] * (1 - fc) + arr[r0, c1] * fc
+            bot = arr[r1, c0] * (1 - fc) + arr[r1, c1] * fc
+            return top * (1 - fr) + bot * fr
+
+        return sample
+
+    def rotate(self, axis: np.ndarray, angle: float) -> None:
+        self._rotate(np.asarray(axis, dtype=float).copy(), float(angle))
+
+
