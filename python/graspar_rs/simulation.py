@@ -18,7 +18,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 from . import shapes
-from ._core import Gripper, Mesh, silhouette
+from ._core import Gripper, InvalidInputError, Mesh, silhouette
 from .viewpoint import (
     AttractiveRegionMap,
     CallbackViewSource,
@@ -32,7 +32,19 @@ from .viewpoint import (
     view_sphere_point,
 )
 
-__all__ = ["FakeCamera", "PaperSimulation", "START_CAMERAS", "camera_start", "paper_gripper", "paper_mineral", "paper_simulation"]
+__all__ = [
+    "FakeCamera",
+    "PaperSimulation",
+    "START_CAMERAS",
+    "Squeeze",
+    "camera_start",
+    "paper_gripper",
+    "paper_mineral",
+    "paper_simulation",
+    "random_rotations",
+    "real_like_meshes",
+    "squeeze",
+]
 
 #: The mineral's orientation in the world (object → world), "an arbitrary orientation".
 OBJECT_ORIENTATION = rotation_about([0.3, -0.5, 0.8], 0.9)
@@ -190,3 +202,195 @@ class FakeCamera:
     def source(self, **kwargs: Any) -> Any:
         """A :class:`~graspar_rs.viewpoint.CallbackViewSource` around this camera."""
         return CallbackViewSource(self.observe, self.rotate, pixel_size=self.pixel_size, origin=self.origin, **kwargs)
+
+
+# --------------------------------------------------------------------------- real-like meshes
+
+
+def _scaled(mesh: Mesh, axes: Any = (1.0, 1.0, 1.0), radius: float = 20.0) -> Mesh:
+    v = np.asarray(mesh.vertices) * np.asarray(axes, dtype=float)
+    v = v - v.mean(axis=0)
+    return Mesh(v * (radius / float(np.linalg.norm(v, axis=1).max())), np.asarray(mesh.faces))
+
+
+def real_like_meshes(radius: float = 20.0) -> List[Any]:
+    """The loop's benchmark objects: 21 ``(name, mesh)`` pairs, each scaled to a bounding
+    radius of ``radius`` (mm) about its vertex centroid, deterministic.
+
+    - 7 *pebbles*: smooth, gently lumpy (``lumpy_sphere``, amplitude 0.12) and stretched to
+      random aspect ratios;
+    - 7 *faceted* rocks: convex hulls of 24 to 96 random points (``rock``);
+    - 7 *lumps*: strongly lumpy, non-convex (amplitude 0.35) and stretched.
+    """
+    rng = np.random.default_rng(2024)
+    out: List[Any] = []
+    for s in range(7):
+        ax = (1.0, rng.uniform(0.65, 0.95), rng.uniform(0.45, 0.8))
+        out.append((f"pebble {s}", _scaled(shapes.lumpy_sphere(1.0, 16, 6, 0.12, s), ax, radius)))
+    for s in range(7):
+        out.append((f"faceted {s}", _scaled(shapes.rock(1.0, (24, 40, 64, 96)[s % 4], s), radius=radius)))
+    for s in range(7):
+        ax = (1.0, rng.uniform(0.7, 1.0), rng.uniform(0.6, 0.9))
+        out.append((f"lump {s}", _scaled(shapes.lumpy_sphere(1.0, 16, 10, 0.35, 100 + s), ax, radius)))
+    return out
+
+
+def random_rotations(count: int, seed: int = 0) -> List[np.ndarray]:
+    """``count`` rotations drawn uniformly from SO(3) (random unit quaternions), deterministic."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        q = rng.normal(size=4)
+        w, x, y, z = q / np.linalg.norm(q)
+        out.append(
+            np.array(
+                [
+                    [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+                ]
+            )
+        )
+    return out
+
+
+# --------------------------------------------------------------------------- physics
+
+
+@dataclass(frozen=True)
+class Squeeze:
+    """How a squeeze in the physics engine ended (:func:`squeeze`)."""
+
+    #: the object rests between the three fingers, each touching it, the fingers open
+    held: bool
+    #: the fingers' common axis radius at rest (the mesh's units)
+    delta: float
+    #: how far the object turned from where it started, degrees
+    turned_deg: float
+    #: the object's orientation at rest (object → gripper), and its rest translation
+    rotation: np.ndarray
+    translation: np.ndarray
+    #: the largest angular speed (rad/s) and the fingers' speed (mesh units/s) at the end
+    spin: float
+    closing_speed: float
+    #: fingers touching the object at the end
+    touching: int
+    #: simulated seconds
+    seconds: float
+
+
+def squeeze(
+    mesh: Mesh,
+    rotation: Any,
+    center: Any,
+    theta: float,
+    gripper: Gripper,
+    *,
+    open_delta: Optional[float] = None,
+    force: float = 2.0,
+    seconds: float = 3.0,
+    timestep: float = 2e-4,
+) -> Squeeze:
+    """Close the three-finger gripper on the object in MuJoCo (an engine independent of this
+    library) and let it settle.
+
+    The object (density 2700 kg/m³, no gravity) starts at ``rotation`` (object → gripper),
+    free to turn in every direction and to slide in the gripper plane; its translation along
+    the fingers is held, since a frictionless vertical finger exerts no vertical force (the
+    engine's contact normals on a mesh's facets tilt by up to a degree or so, which would
+    otherwise push the object along the fingers). Three frictionless vertical cylinders of the gripper's
+    finger radius, long enough to span the object, stand at ``center + open_delta · (cos(θ +
+    a_i), sin(θ + a_i))`` with ``a = (π, π/3, -π/3)`` (design note §2) and close together
+    (their three slides are tied by equality constraints) with a constant total force of
+    ``3 · force`` newtons; joint damping makes the motion quasi-static. Lengths are scaled so
+    that the object's bounding radius is 20 mm inside the engine and scaled back in the
+    result. ``open_delta`` is the opening radius the fingers start from (say 1.25 × the
+    planned δ); the resting δ is the fingers' axis radius at the end.
+
+    Needs the ``mujoco`` package (the ``test`` extra); raises :class:`ImportError` without it.
+    """
+    try:
+        import mujoco
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError("squeeze needs MuJoCo: pip install mujoco (or graspar_rs[test])") from e
+    r0 = check_rotation(rotation)
+    c = np.asarray(center, dtype=float).reshape(2)
+    if open_delta is None or not math.isfinite(open_delta) or open_delta <= 0:
+        raise InvalidInputError(f"open_delta must be a positive number, got {open_delta!r}")
+    verts = np.asarray(mesh.vertices, dtype=float) @ r0.T  # in the gripper frame
+    reach = float(np.linalg.norm(verts, axis=1).max())
+    s = 0.02 / reach  # engine metres per mesh unit
+    v = verts * s
+    faces = np.asarray(mesh.faces)
+    rf = max(gripper.finger_radius * s, 2e-4)
+    half = 1.6 * 0.02
+    d0 = open_delta * s
+    travel = max(d0 - max(gripper.closed_radius * s, rf), 1e-4)
+    fingers = []
+    angles = (math.pi, math.pi / 3, -math.pi / 3)
+    for i, a in enumerate(angles):
+        u = np.array([math.cos(theta + a), math.sin(theta + a)])
+        p = c * s + d0 * u
+        fingers.append(
+            f'<body name="f{i}" pos="{p[0]:.9g} {p[1]:.9g} 0">'
+            f'<joint name="j{i}" type="slide" axis="{-u[0]:.9g} {-u[1]:.9g} 0" range="0 {travel:.9g}" limited="true" damping="20"/>'
+            f'<geom type="cylinder" size="{rf:.9g} {half:.9g}" mass="0.01" contype="2" conaffinity="1" condim="1" '
+            f'solref="0.0008 1" solimp="0.99 0.999 0.0001"/></body>'
+        )
+    xml = f"""
+<mujoco>
+  <option timestep="{timestep}" gravity="0 0 0" integrator="implicitfast" cone="pyramidal"/>
+  <asset><mesh name="obj" vertex="{' '.join(f'{x:.9g}' for x in v.reshape(-1))}" face="{' '.join(str(int(k)) for k in faces.reshape(-1))}"/></asset>
+  <worldbody>
+    <body name="obj">
+      <joint name="x" type="slide" axis="1 0 0" damping="2"/><joint name="y" type="slide" axis="0 1 0" damping="2"/>
+      <joint name="turn" type="ball" damping="0.002"/>
+      <geom type="mesh" mesh="obj" density="2700" contype="1" conaffinity="2" condim="1" solref="0.0008 1" solimp="0.99 0.999 0.0001"/>
+    </body>
+    {''.join(fingers)}
+  </worldbody>
+  <equality>
+    <joint joint1="j1" joint2="j0" polycoef="0 1 0 0 0" solref="0.0008 1"/>
+    <joint joint1="j2" joint2="j0" polycoef="0 1 0 0 0" solref="0.0008 1"/>
+  </equality>
+</mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    jid = [model.joint(f"j{i}").id for i in range(3)]
+    dof = [model.jnt_dofadr[j] for j in jid]
+    qadr = [model.jnt_qposadr[j] for j in jid]
+    n = int(round(seconds / timestep))
+    for _ in range(n):
+        data.qfrc_applied[:] = 0.0
+        for k in dof:
+            data.qfrc_applied[k] = force
+        mujoco.mj_step(model, data)
+    q = np.array([data.qpos[k] for k in qadr])
+    delta = float(np.mean(d0 - q)) / s
+    quat = np.array(data.qpos[2:6])
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, quat)
+    turn = mat.reshape(3, 3)
+    turned = math.degrees(2.0 * math.acos(min(1.0, abs(float(quat[0])) / float(np.linalg.norm(quat)))))
+    obj = model.body("obj").id
+    touching = set()
+    for k in range(data.ncon):
+        con = data.contact[k]
+        b1, b2 = model.geom_bodyid[con.geom1], model.geom_bodyid[con.geom2]
+        if obj in (b1, b2) and con.dist < 1e-4:
+            touching.add(b2 if b1 == obj else b1)
+    spin = float(np.linalg.norm(data.qvel[2:5]))
+    closing = float(np.max(np.abs([data.qvel[k] for k in dof]))) / s
+    at_stop = bool(np.any(q >= travel - 1e-6))
+    held = len(touching) == 3 and not at_stop
+    return Squeeze(
+        held=held,
+        delta=delta,
+        turned_deg=turned,
+        rotation=turn @ r0,
+        translation=np.r_[np.array(data.qpos[0:2]) / s, 0.0],
+        spin=spin,
+        closing_speed=closing,
+        touching=len(touching),
+        seconds=n * timestep,
+    )

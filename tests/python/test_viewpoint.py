@@ -8,6 +8,7 @@ import pytest
 
 import graspar_rs as gr
 from graspar_rs import shapes
+from oracles import neighbour_drop
 from graspar_rs.simulation import (
     START_CAMERAS,
     FakeCamera,
@@ -109,18 +110,23 @@ def brute_force_bottom(mesh, gripper, start, axis_hint=None):
     return best
 
 
-def test_adaptive_ends_at_the_bottom_in_fewer_moves(sim):
+def test_adaptive_ends_at_a_certified_bottom(sim):
+    """Both paper starts: a certified bottom, feasible, within 1 % of a brute-force scan and
+    never below it, and no view within 6° lowers the tracked δ by more than 0.5 % (an
+    independent tracking of the bowl, oracles.neighbour_drop)."""
     bottom = brute_force_bottom(sim.mesh, sim.gripper, None)
     for fixed, adaptive in zip(sim.runs["fixed"], sim.runs["adaptive"]):
-        assert adaptive.reason == "bottom" and adaptive.converged
-        assert adaptive.moves < fixed.moves
-        # no oscillation: the camera ends within the tolerance (5e-3 of δ) of the best view
-        assert adaptive.views[-1].delta <= adaptive.best.delta * (1 + 5e-3)
-        assert adaptive.best.delta <= fixed.best.delta * (1 + 1e-3)
-        # at the bottom: within 1 % of a brute-force scan, and never below it
-        assert adaptive.best.delta <= bottom * (1 + 1e-2)
-        assert adaptive.best.delta >= bottom * (1 - 1e-4)
-    d = [r.best.delta for r in sim.runs["adaptive"]]
+        assert adaptive.reason == "bottom" and adaptive.converged and adaptive.certified
+        a = adaptive.answer
+        assert a.feasible and adaptive.camera_at_answer
+        assert adaptive.certificate.radius == pytest.approx(math.radians(6.0))
+        assert adaptive.certificate.bound >= a.delta * (1 - 5e-3) - 1e-9
+        assert a.delta <= fixed.answer.delta * (1 + 1e-3)
+        assert a.delta <= bottom * (1 + 1e-2)
+        assert a.delta >= bottom * (1 - 1e-4)
+        ratio, where = neighbour_drop(sim.mesh, sim.gripper, a.rotation, a.grasp)
+        assert ratio >= 1 - 5e-3, where
+    d = [r.answer.delta for r in sim.runs["adaptive"]]
     assert abs(d[0] - d[1]) <= 1e-2 * min(d)
 
 
@@ -146,19 +152,23 @@ def test_summary_is_json(sim):
 
 def test_rate_negligible_at_symmetric_view_stops():
     """Design note §6: contacts symmetric under a 120° turn about Z_g at equal depth leave the
-    programme nothing to gain — both strategies stop at once with 'stationary'; tilt the depth
-    and the same outline gets a positive rate and a move."""
+    programme nothing to gain — the fixed schedule stops at once with 'stationary'. The
+    adaptive rule does not take a stationary point for a bottom: it probes, and since this
+    source shows the same outline from everywhere (δ flat), certifies it. Tilt the depth and
+    the same outline gets a positive rate and a move."""
     t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
     r = 1 + 0.1 * np.cos(3 * t)
     pts = np.c_[r * np.cos(t), r * np.sin(t)]
     gripper = gr.Gripper(3.0, 0.05)
-    for strategy in ("fixed", "adaptive"):
-        moves = []
-        src = CallbackViewSource(lambda: (pts, 0.7), lambda a, angle: moves.append(angle))
-        res = ViewpointLoop(src, gripper, strategy=strategy).run()
-        assert res.reason == "stationary" and res.converged, strategy
-        assert res.moves == 0 and moves == []
-        assert res.views[0].status == "stationary" and res.views[0].axis is None
+    moves = []
+    src = CallbackViewSource(lambda: (pts, 0.7), lambda a, angle: moves.append(angle))
+    res = ViewpointLoop(src, gripper, strategy="fixed").run()
+    assert res.reason == "stationary" and res.converged and not res.certified
+    assert res.moves == 0 and moves == []
+    assert res.views[0].status == "stationary" and res.views[0].axis is None
+    res = ViewpointLoop(CallbackViewSource(lambda: (pts, 0.7), lambda a, angle: None), gripper, strategy="adaptive").run()
+    assert res.reason == "bottom" and res.certified
+    assert res.moves >= 2 and {v.role for v in res.views[1:]} <= {"probe", "return"}
     tilted = CallbackViewSource(lambda: (pts, lambda p: 0.3 * p[:, 0]), lambda a, angle: None)
     res = ViewpointLoop(tilted, gripper, max_views=3).run()
     assert res.views[0].status == "optimal" and res.views[0].rate > 1e-3
@@ -172,10 +182,38 @@ def test_max_views_and_no_grasp():
     assert res.reason == "max_views" and not res.converged
     assert len(res.views) == 3
     res = ViewpointLoop(MeshViewSource(mesh), paper_gripper(), strategy="adaptive", max_views=2).run(r0)
-    assert res.reason == "max_views" and len(res.views) <= 2
-    # a gripper too small for the lump: no feasible grasp is an answer
-    res = ViewpointLoop(MeshViewSource(mesh), gr.Gripper(5.0, 1.0)).run(r0)
-    assert res.reason == "no_grasp" and not res.converged and res.best is None and res.moves == 0
+    assert res.reason == "max_views" and len(res.views) <= 2 and not res.certified
+    # a gripper too small for the lump from every side: the loop searches the view sphere
+    # (12 directions, then finer) before it answers no_grasp
+    for strategy in ("fixed", "adaptive"):
+        res = ViewpointLoop(MeshViewSource(mesh), gr.Gripper(5.0, 1.0), strategy=strategy, max_views=20).run(r0)
+        assert res.reason == "no_grasp" and not res.converged and res.best is None
+        # every view a search view (the adaptive rule keeps one in hand for going back)
+        assert len(res.views) >= 19 and res.moves == len(res.views) - 1
+        assert {v.role for v in res.views[1:]} == {"search"}
+        cams = np.array([camera_position(v.rotation) for v in res.views])
+        # the search spread over the sphere: views on both sides of every plane through the centre
+        for axis in np.eye(3):
+            assert (cams @ axis).min() < -0.3 and (cams @ axis).max() > 0.3
+
+
+def test_first_view_without_feasible_grasp_searches():
+    """Regression: a thin elliptic disc seen edge-on is too thin for the gripper (δ below the
+    closed radius), so the first view has no feasible grasp; the loop used to answer
+    no_grasp at once. It now searches and ends at a feasible grasp (face-on views)."""
+    disc = shapes.ellipsoid(20.0, 15.0, 2.0, 16)
+    gripper = gr.Gripper(60.0, 4.0, 1.5)
+    edge_on = rotation_from_view([1.0, 0.0, 0.0])
+    first = gr.plan_2d(gr.silhouette(disc, edge_on).contour(), gripper)
+    assert first.best is None  # the oracle: nothing feasible edge-on
+    face_on = gr.plan_2d(gr.silhouette(disc, np.eye(3)).contour(), gripper)
+    assert face_on.best is not None
+    for strategy in ("fixed", "adaptive"):
+        res = ViewpointLoop(MeshViewSource(disc), gripper, strategy=strategy).run(edge_on)
+        assert res.reason != "no_grasp", strategy
+        assert res.views[0].grasp is None and res.views[1].role == "search"
+        assert res.answer is not None and res.answer.feasible
+        assert res.answer.grasp.within_limits and res.answer.delta >= gripper.closed_radius
 
 
 def test_track_cost():
@@ -295,9 +333,16 @@ def test_bad_input():
         ViewpointLoop(src, gripper).run(np.full((3, 3), np.nan))
     with pytest.raises(gr.InvalidInputError):
         MeshViewSource("mesh")
+    # a failing view is never raised out of run: recorded, and the run ends view_failed
     cb = CallbackViewSource(lambda: "nonsense", lambda a, t: None)
+    res = ViewpointLoop(cb, gripper, max_views=4).run()
+    assert res.reason == "view_failed" and res.views == [] and res.answer is None
+    assert len(res.failures) == 4 and "InvalidInputError" in res.failures[0].error
     with pytest.raises(gr.InvalidInputError):
-        ViewpointLoop(cb, gripper).run()
+        ViewpointLoop(src, gripper, strategy="adaptive", direction="programme")
+    for kw in ({"certify_deg": 0.0}, {"retries": -1}, {"max_step_deg": float("inf")}, {"max_views": True}):
+        with pytest.raises(gr.InvalidInputError):
+            ViewpointLoop(src, gripper, **kw)
     cb = CallbackViewSource(lambda: (np.zeros((3, 3, 3)), 0.0), lambda a, t: None)
     with pytest.raises(gr.InvalidInputError):
         cb.observe()
@@ -310,12 +355,12 @@ def test_bad_input():
         CallbackViewSource(lambda: None, lambda a, t: None, pixel_size=-1.0)
     with pytest.raises(gr.InvalidInputError):
         CallbackViewSource(1, 2)
-    # a depth function that gives garbage
+    # a depth function that gives garbage: every view fails, recorded
     t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
     pts = np.c_[3 * np.cos(t), 2 * np.sin(t)]
     cb = CallbackViewSource(lambda: (pts, lambda p: np.full(len(p), np.nan)), lambda a, t: None)
-    with pytest.raises(gr.InvalidInputError):
-        ViewpointLoop(cb, gr.Gripper(5, 0.1)).run()
+    res = ViewpointLoop(cb, gr.Gripper(5, 0.1), max_views=3).run()
+    assert res.reason == "view_failed" and len(res.failures) == 3 and "depth" in res.failures[0].error
 
 
 # ------------------------------------------------------------------ the map and the pictures

@@ -9,7 +9,7 @@ from typing import Optional
 
 import numpy as np
 
-from .model import LocalCheck, check, propose, weakest_point
+from .model import MIN_CURVATURE, LocalCheck, check, propose, weakest_point
 from .records import View
 from .rotations import Chart
 from .search import find_feasible, start
@@ -191,7 +191,8 @@ class AdaptiveDescent:
         if d.trust >= MIN_TRUST:
             prop = propose(d.base, chain, d.trust, max(rho, d.trust), d.prior)
             d.prior = prop.H
-            if prop.drop > STEP_DROP * st.tolerance * d.base.delta and float(np.linalg.norm(prop.r)) > 1e-9:
+            wanted = prop.drop > STEP_DROP * st.tolerance * d.base.delta or (prop.curvature < -MIN_CURVATURE and prop.drop > 0)
+            if wanted and float(np.linalg.norm(prop.r)) > 1e-9:
                 return _Move(prop.r, "step", prop.drop)
         if d.probes >= MAX_PROBES:
             return None

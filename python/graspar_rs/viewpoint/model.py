@@ -48,6 +48,10 @@ MIN_CONCAVITY = 0.3
 CONCAVITY_SAFETY = 1.5
 #: the quadratic's lowest point must lie this far inside the radius
 SETTLED = 0.75
+#: the quadratic certifies only a bowl: its least curvature at least this (δ per radian²);
+#: a saddle or a ridge flat enough to pass the tolerance within the radius still turns a
+#: squeezed object away
+MIN_CURVATURE = 0.05
 
 
 @dataclass(frozen=True)
@@ -286,6 +290,7 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     qv, qr = quadratic_min_on_disk(c.grad, quad.H, radius)
     q_fits = quad.determined and quad.margin <= FIT_FRACTION * allowed
     q_bound = d0 + qv - quad.margin
+    q_bowl = float(np.linalg.eigvalsh(quad.H)[0]) >= MIN_CURVATURE * d0
 
     planes = [c] + others
     mu = max(MIN_CONCAVITY * d0, CONCAVITY_SAFETY * concavity(planes))
@@ -293,7 +298,7 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     p_ok = surrounded
 
     method, bound, margin, where = "none", -math.inf, math.inf, pr
-    if q_fits and (not p_ok or q_bound >= pv):
+    if q_fits and q_bowl and (not p_ok or q_bound >= pv):
         method, bound, margin, where = "quadratic", q_bound, quad.margin, qr
     elif p_ok:
         method, bound, margin, where = "cutting-planes", pv, 0.0, pr
@@ -308,7 +313,12 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     elif lower:
         detail = "a view of the bowl within the radius is lower" + (" and a trap or outside the limits" if lower_trap else "")
     elif method == "none":
-        why = "views in two directions" if not quad.determined else f"a quadratic misfit of {quad.margin / d0:.2%}"
+        if not quad.determined:
+            why = "views in two directions"
+        elif not q_fits:
+            why = f"a quadratic misfit of {quad.margin / d0:.2%}"
+        else:
+            why = f"a quadratic that is no bowl (least curvature {float(np.linalg.eigvalsh(quad.H)[0]) / d0:+.3f} δ/rad²)"
         detail = f"no model: {why}, and views all around for the cutting planes"
     elif bound < d0 - allowed:
         detail = f"the {method} model allows δ {100 * (d0 - bound) / d0:.2f} % lower within the radius"
@@ -344,6 +354,9 @@ class Proposal:
     #: the fitted curvature (prior for the next centre)
     H: np.ndarray
 
+    #: the fitted quadratic's least curvature, relative to δ (per radian²)
+    curvature: float
+
 
 def propose(center: View, chain: Sequence[View], trust: float, reach: float, prior: np.ndarray) -> Proposal:
     """The lowest point within ``trust`` of ``center`` of one of two models of the bowl's
@@ -356,14 +369,15 @@ def propose(center: View, chain: Sequence[View], trust: float, reach: float, pri
     c, others = pts[0], [s for s in pts[1:] if 1e-6 < s.distance <= 3.0 * reach]
     weights = [math.exp(-((s.distance / reach) ** 2)) for s in others]
     quad = fit_quadratic(c, others, prior=prior, prior_weight=0.05, scale=1.0, weights=weights)
+    lam = float(np.linalg.eigvalsh(quad.H)[0]) / c.delta
     local = [c] + [s for s in others if s.distance <= reach]
     local_quad = fit_quadratic(c, local[1:])
     if len(local) >= 2 and concavity_defect(local) < local_quad.margin:
         pv, pr = bound_min_on_disk(local, 0.0, trust)
         if c.delta - pv > 0.0:
-            return Proposal(pr, c.delta - pv, "cutting-planes", quad.H)
+            return Proposal(pr, c.delta - pv, "cutting-planes", quad.H, lam)
     v, r = quadratic_min_on_disk(c.grad, quad.H, trust)
-    return Proposal(r, -v, "quadratic", quad.H)
+    return Proposal(r, -v, "quadratic", quad.H, lam)
 
 
 def concavity_defect(ss: Sequence[Sample]) -> float:
