@@ -1,10 +1,14 @@
-"""The viewpoint loop's two strategies side by side: camera moves, views and the final δ of
-the fixed 9° schedule (the paper's) and of the adaptive rule, from the same starts, on the
-paper's cone-like mineral and on lumpy and crushed rocks.
+"""The viewpoint loop's two strategies side by side on real-like meshes from random starts:
+camera moves, stop reasons and the answer's δ of the fixed 9° schedule (the paper's) and of
+the adaptive rule; every certified bottom checked by an independent tracking of its bowl.
 
-    python benches/loop_strategies.py [--starts 6] [--out benches/out/loop_strategies.json]
-    python benches/loop_strategies.py --paper      # the paper's runs against a brute-force bottom
-    python benches/loop_strategies.py --stress 6   # random starts on many shapes: stop reasons
+    python benches/loop_strategies.py [--starts 3] [--seed 1] [--out benches/out/loop_strategies.json]
+    python benches/loop_strategies.py --paper        # the paper's runs against a brute-force bottom
+    python benches/loop_strategies.py --physics 8    # MuJoCo squeezes on convex shapes, 8 starts each
+
+Objects: ``graspar_rs.simulation.real_like_meshes()`` (7 smooth pebbles, 7 faceted rocks, 7
+non-convex lumps, each scaled to a 20 mm bounding radius), the paper's gripper (60 mm open,
+2 mm closed, 1.5 mm fingers), starts drawn uniformly from SO(3).
 """
 
 import argparse
@@ -13,27 +17,87 @@ import json
 import math
 import os
 import statistics
+import sys
 
 import numpy as np
 
 import graspar_rs as gr
-from graspar_rs import shapes
-from graspar_rs.viewpoint import MeshViewSource, ViewpointLoop, rotation_about
+from graspar_rs.simulation import paper_gripper, random_rotations, real_like_meshes
+from graspar_rs.viewpoint import MeshViewSource, ViewpointLoop
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
+from oracles import neighbour_drop  # noqa: E402  (the tests' independent bowl tracking)
 
 
-def objects():
-    yield "mineral cone", shapes.mineral_cone(1.0, 2.0, 0.2, 96), gr.Gripper(3.0, 0.05)
-    for seed in range(3):
-        yield f"lumpy rock {seed}", shapes.lumpy_sphere(1.0, 16, 8, 0.35, seed), gr.Gripper(3.0, 0.05)
-    for seed in range(2):
-        yield f"crushed rock {seed}", shapes.rock(1.0, 48, seed), gr.Gripper(3.0, 0.05)
+def quartiles(xs):
+    xs = sorted(xs)
+    if not xs:
+        return "-"
+    q = np.percentile(xs, [0, 25, 50, 75, 100])
+    return "min {:.0f}, quartiles {:.1f} / {:.1f} / {:.1f}, max {:.0f}, mean {:.1f}".format(*q, float(np.mean(xs)))
 
 
-def starts(count, seed=11):
-    rng = np.random.default_rng(seed)
-    for _ in range(count):
-        axis = rng.normal(size=3)
-        yield rotation_about(axis, rng.uniform(0.3, 2.5))
+def histogram(xs, width=30):
+    c = collections.Counter(xs)
+    return " ".join(f"{k}:{c[k]}" for k in range(min(xs), max(xs) + 1) if c[k])
+
+
+def compare(starts, seed, out):
+    gripper = paper_gripper()
+    rows = []
+    print(f"{'object':11s} {'start':>5s}  {'fixed':>22s}  {'adaptive':>26s}  neighbours")
+    for k, (name, mesh) in enumerate(real_like_meshes()):
+        for j, r0 in enumerate(random_rotations(starts, seed=seed * 1000 + k)):
+            row = {"object": name, "start": j}
+            for strategy in ("fixed", "adaptive"):
+                res = ViewpointLoop(MeshViewSource(mesh), gripper, strategy=strategy).run(r0)
+                a = res.answer
+                row[strategy] = {
+                    "moves": res.moves,
+                    "reason": res.reason,
+                    "certified": res.certified,
+                    "delta": None if a is None else a.delta,
+                    "failures": len(res.failures),
+                }
+                if res.certified:
+                    ratio, _ = neighbour_drop(mesh, gripper, a.rotation, a.grasp)
+                    row[strategy]["neighbour_ratio"] = ratio
+            rows.append(row)
+            f, a = row["fixed"], row["adaptive"]
+            fd = "-" if f["delta"] is None else f"{f['delta']:.3f}"
+            ad = "-" if a["delta"] is None else f"{a['delta']:.3f}"
+            nb = f"{(a['neighbour_ratio'] - 1) * 100:+.2f} %" if "neighbour_ratio" in a else ""
+            print(f"{name:11s} {j:5d}  {f['reason']:>10s} {f['moves']:2d} {fd:>8s}  {a['reason']:>12s} {a['moves']:2d} {ad:>9s}  {nb}")
+    fm = [r["fixed"]["moves"] for r in rows]
+    am = [r["adaptive"]["moves"] for r in rows]
+    cert = [r for r in rows if r["adaptive"]["certified"]]
+    acm = [r["adaptive"]["moves"] for r in cert]
+    both = [r for r in rows if r["fixed"]["delta"] and r["adaptive"]["delta"]]
+    lower = sum(r["adaptive"]["delta"] <= r["fixed"]["delta"] * (1 + 1e-9) for r in both)
+    fewer = sum(r["adaptive"]["moves"] <= r["fixed"]["moves"] for r in rows)
+    ratios = [r["adaptive"]["neighbour_ratio"] for r in cert]
+    bad = sum(x < 1 - 5e-3 for x in ratios)
+    reasons = {s: dict(collections.Counter(r[s]["reason"] for r in rows)) for s in ("fixed", "adaptive")}
+    print(f"\n{len(rows)} paired runs ({len(real_like_meshes())} meshes x {starts} starts)")
+    print(f"stop reasons: fixed {reasons['fixed']}; adaptive {reasons['adaptive']}")
+    print(f"fixed moves to its stop:             {quartiles(fm)}")
+    print(f"adaptive moves (all runs):           {quartiles(am)}")
+    print(f"adaptive moves to a certified bottom: {quartiles(acm)}")
+    print(f"  fixed histogram    {histogram(fm)}")
+    print(f"  adaptive histogram {histogram(am)}")
+    for cls in ("pebble", "faceted", "lump"):
+        sel = [r for r in rows if r["object"].startswith(cls)]
+        print(f"  {cls:8s} median moves fixed {statistics.median(r['fixed']['moves'] for r in sel):.1f}, "
+              f"adaptive {statistics.median(r['adaptive']['moves'] for r in sel):.1f}")
+    print(f"adaptive moves <= fixed in {fewer}/{len(rows)} runs; adaptive δ <= fixed δ in {lower}/{len(both)}")
+    if both:
+        gain = [1 - r["adaptive"]["delta"] / r["fixed"]["delta"] for r in both]
+        print(f"adaptive δ below fixed δ by: {quartiles([100 * g for g in gain])} (per cent)")
+    print(f"certified {len(cert)}/{len(rows)}; neighbours within 6° lower by more than 0.5 %: {bad}; "
+          f"worst neighbour {100 * (min(ratios) - 1) if ratios else 0:+.2f} %")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out, "w") as fh:
+        json.dump({"rows": rows, "reasons": reasons}, fh, indent=2)
 
 
 def paper():
@@ -50,91 +114,66 @@ def paper():
     print(f"brute-force bottom (401 side views): δ = {bottom:.4f} mm")
     for strategy, runs in sim.runs.items():
         for k, res in enumerate(runs):
-            b = res.best
-            print(f"{strategy:9s} start {k + 1}: {res.moves} moves, reason {res.reason}, best δ = {b.delta:.4f} "
-                  f"({(b.delta / bottom - 1) * 100:+.2f} % of the bottom)")
+            b = res.answer
+            print(f"{strategy:9s} start {k + 1}: {res.moves} moves, reason {res.reason}, certified {res.certified}, "
+                  f"δ = {b.delta:.4f} ({(b.delta / bottom - 1) * 100:+.2f} % of the bottom)")
 
 
-def stress(count, seed=123):
-    """Both strategies from random starts on cones, lumpy, crushed and noisy spheres and an
-    ellipsoid, random finger radii: how each run stopped, and the errors of failed views."""
-    rng = np.random.default_rng(seed)
-    objs = [("cone", shapes.mineral_cone(1, 2, 0.2, 96))]
-    objs += [(f"lumpy {s}", shapes.lumpy_sphere(1, 16, 8, 0.4, s)) for s in range(4)]
-    objs += [(f"rock {s}", shapes.rock(1, 48, s)) for s in range(4)]
-    objs += [(f"noisy {s}", shapes.noisy_sphere(1, 8, 0.15, s)) for s in range(2)]
-    objs += [("ellipsoid", shapes.ellipsoid(1, 0.7, 0.5, 12))]
-    reasons, errors, runs = collections.Counter(), [], 0
-    for name, mesh in objs:
-        for k in range(count):
-            r0 = rotation_about(rng.normal(size=3), rng.uniform(0, 3))
-            for strategy in ("fixed", "adaptive"):
-                g = gr.Gripper(3.0, 0.05, float(rng.choice([0.0, 0.05])))
-                runs += 1
-                try:
-                    res = ViewpointLoop(MeshViewSource(mesh), g, strategy=strategy).run(r0)
-                except gr.GraspError as e:  # the first view itself failed
-                    errors.append((name, k, strategy, f"first view: {e}"))
-                    continue
-                reasons[(strategy, res.reason)] += 1
-                if res.error:
-                    errors.append((name, k, strategy, res.error))
-    print(f"{runs} runs: " + ", ".join(f"{s} {r}: {n}" for (s, r), n in sorted(reasons.items())))
-    for e in errors:
-        print("failed:", *e)
-    print(f"{len(errors)} failed views")
+def physics(starts, seed):
+    """MuJoCo squeezes on the recommended grasps of convex shapes (smooth ellipsoids,
+    faceted rocks), and from the first view's best grasp."""
+    from graspar_rs import shapes
+    from graspar_rs.simulation import squeeze
+
+    def scaled(mesh):
+        v = np.asarray(mesh.vertices)
+        v = v - v.mean(axis=0)
+        return gr.Mesh(v * 20.0 / np.linalg.norm(v, axis=1).max(), np.asarray(mesh.faces))
+
+    objs = [(f"ellipsoid 1:{b}:{c}", scaled(shapes.ellipsoid(1.0, b, c, 24))) for b, c in ((0.8, 0.6), (0.85, 0.7), (0.9, 0.55))]
+    objs += [(f"rock {n} pts #{s}", scaled(shapes.rock(1.0, n, s))) for n, s in ((24, 8), (40, 3), (64, 5), (96, 2))]
+    g = paper_gripper()
+    rows = []
+    for k, (name, mesh) in enumerate(objs):
+        for r0 in random_rotations(starts, seed=seed * 100 + k):
+            res = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
+            a = res.answer
+            if a is None:
+                rows.append((name, res.reason, False, None, None, None))
+                continue
+            sq = squeeze(mesh, a.rotation, a.grasp.center, a.grasp.theta, g, open_delta=1.1 * a.delta)
+            v0, b0 = res.views[0], res.views[0].plan.best
+            s0 = squeeze(mesh, v0.rotation, b0.center, b0.theta, g, open_delta=1.1 * b0.delta) if b0 is not None else None
+            rows.append((name, res.reason, sq.held, sq.delta / a.delta - 1, sq.turned_deg, None if s0 is None or not s0.held else s0.delta / a.delta - 1))
+            print(f"{name:18s} {res.reason:11s} held {sq.held!s:5s} rest {100 * (sq.delta / a.delta - 1):+6.2f} % turned {sq.turned_deg:5.1f}°"
+                  + ("" if s0 is None else f" | from the start: held {s0.held!s:5s} rest {100 * (s0.delta / a.delta - 1):+6.2f} %"))
+    cert = [r for r in rows if r[1] == "bottom"]
+    held = [r for r in cert if r[2]]
+    close = [r for r in held if abs(r[3]) <= 0.01]
+    few = [r for r in held if r[4] <= 5.0]
+    start = [r for r in cert if r[5] is not None]
+    print(f"\n{len(rows)} runs, {len(cert)} certified; of these held {len(held)} ({100 * len(held) / max(len(cert), 1):.1f} %), "
+          f"resting δ within 1 % {len(close)}/{len(held)}, turned ≤ 5° {len(few)}/{len(held)}")
+    if held:
+        print(f"resting δ − loop δ (per cent): {quartiles([100 * r[3] for r in held])}; turned (°): {quartiles([r[4] for r in held])}")
+    if start:
+        agree = sum(abs(r[5]) <= 0.01 for r in start)
+        print(f"squeezed from the first view: held in {len(start)}/{len(cert)}, resting δ within 1 % of the loop's end in {agree}/{len(start)}")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--starts", type=int, default=6)
+    ap.add_argument("--starts", type=int, default=3)
+    ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--paper", action="store_true", help="only the paper's runs against a brute-force bottom")
-    ap.add_argument("--stress", type=int, default=0, metavar="N", help="only the stress runs, N starts per shape")
+    ap.add_argument("--physics", type=int, default=0, metavar="N", help="only the MuJoCo squeezes, N starts per shape")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "loop_strategies.json"))
     args = ap.parse_args()
     if args.paper:
         return paper()
-    if args.stress:
-        return stress(args.stress)
-    rows = []
-    print(f"{'object':16s} {'start':>5s} {'fixed moves':>11s} {'adaptive moves':>14s} {'to match':>8s} {'fixed δ':>9s} {'adaptive δ':>10s} {'fixed':>10s} {'adaptive':>10s}")
-    for name, mesh, gripper in objects():
-        for k, r0 in enumerate(starts(args.starts)):
-            out = {}
-            for strategy in ("fixed", "adaptive"):
-                res = ViewpointLoop(MeshViewSource(mesh), gripper, strategy=strategy).run(r0)
-                best = res.best
-                out[strategy] = {
-                    "moves": res.moves,
-                    "views": len(res.views),
-                    "reason": res.reason,
-                    "best_delta": None if best is None else best.delta,
-                    "final_delta": float(res.views[-1].delta),
-                    "monotone": bool(np.all(np.diff(res.deltas[: (best.index + 1) if best else 1]) < 0)) if best else None,
-                }
-            # moves the adaptive rule needed to get as low as the fixed schedule ended
-            fb = out["fixed"]["best_delta"]
-            res_a = ViewpointLoop(MeshViewSource(mesh), gripper, strategy="adaptive").run(r0)
-            match = next((v.index for v in res_a.views if v.feasible and fb is not None and v.delta <= fb * (1 + 1e-9)), None)
-            out["adaptive"]["moves_to_match_fixed"] = match
-            rows.append({"object": name, "start": k, **out})
-            f, a = out["fixed"], out["adaptive"]
-            fd = f"{f['best_delta']:.5f}" if f["best_delta"] else "-"
-            ad = f"{a['best_delta']:.5f}" if a["best_delta"] else "-"
-            mm = "-" if a["moves_to_match_fixed"] is None else str(a["moves_to_match_fixed"])
-            print(f"{name:16s} {k:5d} {f['moves']:11d} {a['moves']:14d} {mm:>8s} {fd:>9s} {ad:>10s} {f['reason']:>10s} {a['reason']:>10s}")
-    both = [r for r in rows if r["fixed"]["best_delta"] and r["adaptive"]["best_delta"]]
-    fewer = sum(r["adaptive"]["moves"] < r["fixed"]["moves"] for r in both)
-    lower = sum(r["adaptive"]["best_delta"] <= r["fixed"]["best_delta"] * (1 + 1e-9) for r in both)
-    ratio = statistics.median(r["adaptive"]["moves"] / max(r["fixed"]["moves"], 1) for r in both)
-    matched = [r for r in both if r["adaptive"]["moves_to_match_fixed"] is not None]
-    faster = sum(r["adaptive"]["moves_to_match_fixed"] <= r["fixed"]["moves"] for r in matched)
-    print(f"\nadaptive used fewer moves in {fewer}/{len(both)} runs (median ratio {ratio:.2f}), "
-          f"ended at a δ no higher than fixed in {lower}/{len(both)}; it got as low as the fixed end "
-          f"in {len(matched)}/{len(both)} runs, within the fixed schedule's number of moves in {faster}")
-    os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    with open(args.out, "w") as fh:
-        json.dump({"rows": rows, "fewer_moves": fewer, "lower_or_equal_delta": lower, "runs": len(both), "median_move_ratio": ratio, "matched": len(matched), "matched_within_fixed_moves": faster}, fh, indent=2)
+    if args.physics:
+        return physics(args.physics, args.seed)
+    compare(args.starts, args.seed, args.out)
 
 
 if __name__ == "__main__":

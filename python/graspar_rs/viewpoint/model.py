@@ -3,24 +3,29 @@
 Data. Every view of one tracked bowl gives, in the tangent chart of the view sphere at a
 centre view (:class:`~graspar_rs.viewpoint.rotations.Chart`), a point ``r`` (radians), the
 bowl's δ there and the exact gradient ``∂δ/∂r`` (:func:`graspar_rs.delta_gradient`, design
-note §4), moved into the chart. The centre's own δ and gradient are exact.
+note §4), moved into the chart. The centre's own δ and gradient are exact. No view is
+invented: every datum is a view the camera was moved to.
 
-Two models (both checked against the data they are built from):
+The certificate of a view uses one of two models, each checked against the data it is
+built from (views of the bowl within twice the radius):
 
-- **quadratic** ``q(r) = δ₀ + g₀·r + ½ rᵀHr``: ``H`` is fitted by least squares to the other
-  views' gradients (``H r_i ≈ g_i − g₀``, two equations each) and values. Two views in
-  independent directions determine ``H`` with one equation to spare; the worst misfit, in δ
-  units, is the model's *margin*.
-- **cutting planes** ``m(r) = max_i δ_i + g_i·(r − r_i)``: a lower bound of δ wherever δ is
-  convex, kinks included (a face of a faceted object turning edge-on makes δ a maximum of
-  smooth pieces). Its margin is the *convexity defect*, the most any view lies below
-  another's tangent plane; it needs views surrounding the centre.
+- **quadratic** ``q(r) = δ₀ + g₀·r + ½ rᵀHr`` (the exact gradient and a local second-order
+  model): ``H`` is fitted by least squares to the other views' gradients (``H r_i ≈ g_i − g₀``,
+  two equations each) and values. Two views in independent directions determine ``H``; the
+  worst misfit, in δ units, is the model's *margin* and must stay below half the tolerance;
+  ``H`` must be a bowl (least curvature ≥ :data:`MIN_CURVATURE` δ/rad²: a flat saddle passes
+  a 0.5 % tolerance within a few degrees yet turns a squeezed object away), and its lowest
+  point must lie inside the radius (or be less than a quarter of the tolerance deep).
+- **cutting planes** ``m(r) = max_i δ_i + g_i·(r − r_i) − ½ μ |r − r_i|²``: the tangent planes
+  of the views, each less the downward curvature ``μ`` the data show (1.5 × the largest seen
+  between two views, at least :data:`MIN_CONCAVITY` δ/rad²). A lower bound of δ wherever δ
+  curves down by no more than ``μ``, kinks upward included (a face of a faceted object
+  turning edge-on makes δ a maximum of smooth pieces). It needs views all around the centre
+  (no angular gap of 150° or more).
 
-The certificate of a view: the lowest value the better-fitting model allows within the
-radius, less its margin, is no more than ``tolerance · δ`` below δ there, no view of the
-bowl within the radius is lower than that, and the model's lowest point lies inside the
-radius (or is no deeper than a quarter of the tolerance), so that the bottom is not still
-further on.
+A view is certified when its grasp is feasible within the gripper's limits, no view of the
+bowl within the radius is lower by more than the tolerance, and the better model's lowest
+value within the radius (less its margin) is no more than ``tolerance · δ`` below δ there.
 """
 
 from __future__ import annotations
