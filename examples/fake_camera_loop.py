@@ -1,7 +1,8 @@
 """The viewpoint loop on the camera path, end to end: a fake camera renders the cone-like
 mineral to grayscale images (with sensor noise), `CallbackViewSource` turns each image into
 a contour (threshold, sub-pixel boundary, spline), plans, and moves the camera, until the
-grasp is at the bottom of a 3D attractive region. Compare with the exact mesh silhouette.
+grasp is at the bottom of a 3D attractive region (certified, for the adaptive rule). Compare
+with the exact mesh silhouette.
 
     python examples/fake_camera_loop.py [--out DIR]
 
@@ -35,8 +36,11 @@ def main() -> None:
         a = f"{from_images.views[k].delta:14.4f}" if k < len(from_images.views) else " " * 14
         b = f"{exact.views[k].delta:9.4f}" if k < len(exact.views) else ""
         print(f"{k:4d} {a} {b}")
-    print(f"images: {from_images.reason} after {from_images.moves} camera moves, best δ = {from_images.best.delta:.4f} mm")
-    print(f"exact:  {exact.reason} after {exact.moves} camera moves, best δ = {exact.best.delta:.4f} mm")
+    for what, res in (("images", from_images), ("exact ", exact)):
+        answer = "no answer" if res.answer is None else f"answer δ = {res.answer.delta:.4f} mm"
+        print(f"{what}: {res.reason} (certified: {res.certified}) after {res.moves} camera moves, {answer}")
+        for f in res.failures:
+            print(f"        view {f.position} failed: {f.error}")
     if args.out is not None:
         import matplotlib
 
