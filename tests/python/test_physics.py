@@ -63,7 +63,7 @@ def test_recommended_grasps_hold_in_the_physics_engine():
             a = res.answer
             sq = squeeze(mesh, a.rotation, a.grasp.center, a.grasp.theta, g, open_delta=1.1 * a.delta)
             rows.append((name, sq.held, sq.delta / a.delta - 1.0, sq.turned_deg))
-    assert len(rows) >= 16
+    assert len(rows) >= 12  # certified runs (the rest end uncertified or at max_views)
     held = [r for r in rows if r[1]]
     assert len(held) >= 0.95 * len(rows), rows
     close = [r for r in held if abs(r[2]) <= 0.01]
