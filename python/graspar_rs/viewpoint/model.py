@@ -50,7 +50,9 @@ REACH = 2.0
 #: the least downward curvature the cutting planes allow for (δ per radian²)
 MIN_CONCAVITY = 0.3
 #: the cutting planes allow for this multiple of the downward curvature the data show
+#: between views within CONCAVITY_REACH radii of the centre
 CONCAVITY_SAFETY = 1.5
+CONCAVITY_REACH = 1.5
 #: the quadratic's lowest point must lie this far inside the radius
 SETTLED = 0.75
 #: the quadratic certifies only a bowl: its least curvature at least this (δ per radian²);
@@ -298,7 +300,7 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     q_bowl = float(np.linalg.eigvalsh(quad.H)[0]) >= MIN_CURVATURE * d0
 
     planes = [c] + others
-    mu = max(MIN_CONCAVITY * d0, CONCAVITY_SAFETY * concavity(planes))
+    mu = max(MIN_CONCAVITY * d0, CONCAVITY_SAFETY * concavity([c] + [s for s in others if s.distance <= CONCAVITY_REACH * radius]))
     pv, pr = bound_min_on_disk(planes, mu, radius)
     p_ok = surrounded
 
@@ -402,7 +404,7 @@ def weakest_point(center: View, chain: Sequence[View], radius: float, ring: floa
     chart = Chart(center.direction)
     pts = samples(chart, [center] + [v for v in chain if v is not center])
     planes = [pts[0]] + [s for s in pts[1:] if 1e-6 < s.distance <= REACH * radius]
-    mu = max(MIN_CONCAVITY * pts[0].delta, CONCAVITY_SAFETY * concavity(planes))
+    mu = max(MIN_CONCAVITY * pts[0].delta, CONCAVITY_SAFETY * concavity([s for s in planes if s.distance <= CONCAVITY_REACH * radius]))
     ang = np.linspace(0.0, 2 * math.pi, 73)[:-1]
     cand = ring * np.c_[np.cos(ang), np.sin(ang)]
     seen = np.array([chart.coords(v.direction) for v in chain] + [np.zeros(2)])
