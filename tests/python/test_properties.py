@@ -74,6 +74,9 @@ def test_plan_is_equivariant_under_similarities(c, a, s, tx, ty, reverse):
         assert np.linalg.norm(h.center - want) < 1e-6 * s
         assert h.delta == pytest.approx(s * g.delta, rel=1e-7)
         assert h.kind == g.kind
+        assert h.orientation_free == g.orientation_free
+        if g.orientation_free:
+            continue  # a circle: every orientation is the answer
         # the orientation turns with the contour (modulo the fingers' 120° symmetry)
         dth = (h.theta - g.theta - a) % (2 * np.pi / 3)
         assert min(dth, 2 * np.pi / 3 - dth) < 1e-5
