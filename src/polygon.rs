@@ -116,6 +116,85 @@ pub fn find_self_intersection(points: &[Vec2]) -> Option<(usize, usize)> {
     None
 }
 
+/// Distance between segments [a, b] and [c, d] that do not cross.
+fn segment_distance(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> f64 {
+    let point_segment = |p: Vec2, q: Vec2, r: Vec2| {
+        let e = r - q;
+        let t = if e.norm_squared() > 0.0 {
+            ((p - q).dot(&e) / e.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (p - (q + e * t)).norm()
+    };
+    point_segment(a, c, d)
+        .min(point_segment(b, c, d))
+        .min(point_segment(c, a, b))
+        .min(point_segment(d, a, b))
+}
+
+/// For a closed polyline whose segment `i` stands for a curve piece within `margin[i]` of
+/// it: `Err((i, j))` for a pair of non-adjacent segments that cross, else every pair of
+/// non-adjacent segments closer than the sum of their margins (their curve pieces may meet;
+/// the caller looks closer). The same sweep as [`find_self_intersection`], on boxes grown
+/// by the margins.
+pub fn close_segment_pairs(
+    points: &[Vec2],
+    margin: &[f64],
+) -> std::result::Result<Vec<(usize, usize)>, (usize, usize)> {
+    let n = points.len();
+    let mut close = Vec::new();
+    if n < 4 {
+        return Ok(close);
+    }
+    let segs: Vec<(Vec2, Vec2, f64, f64, f64, f64)> = (0..n)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            let e = margin[i];
+            (
+                a,
+                b,
+                a.x.min(b.x) - e,
+                a.x.max(b.x) + e,
+                a.y.min(b.y) - e,
+                a.y.max(b.y) + e,
+            )
+        })
+        .collect();
+    let mut order: Vec<(f64, u32)> = segs
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.2, i as u32))
+        .collect();
+    order.sort_unstable_by(|p, q| p.0.total_cmp(&q.0));
+    let mut active: Vec<usize> = Vec::new();
+    for &(lo, i) in &order {
+        let i = i as usize;
+        let (a, b, _, _, ylo, yhi) = segs[i];
+        let mut k = 0;
+        while k < active.len() {
+            let j = active[k];
+            let (c, d, _, cxhi, cylo, cyhi) = segs[j];
+            if cxhi < lo {
+                active.swap_remove(k);
+                continue;
+            }
+            k += 1;
+            if cyhi < ylo || cylo > yhi || (i + 1) % n == j || (j + 1) % n == i {
+                continue;
+            }
+            if segments_meet(a, b, c, d) {
+                return Err((i.min(j), i.max(j)));
+            }
+            if segment_distance(a, b, c, d) < margin[i] + margin[j] {
+                close.push((i.min(j), i.max(j)));
+            }
+        }
+        active.push(i);
+    }
+    Ok(close)
+}
+
 /// Removes consecutive duplicates (exactly equal points) and a repeated closing point.
 pub fn dedup_closed(points: &[Vec2]) -> Vec<Vec2> {
     let mut out: Vec<Vec2> = Vec::with_capacity(points.len());
@@ -537,6 +616,63 @@ mod tests {
         let mut r = sq.to_vec();
         r.reverse();
         assert_eq!(signed_area(&r), -1.0);
+    }
+
+    /// Every pair of segments, as the definition says.
+    fn brute_force_self_intersection(p: &[Vec2]) -> bool {
+        let n = p.len();
+        (0..n).any(|i| {
+            (i + 1..n).any(|j| {
+                let (a, b, c, d) = (p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]);
+                if (i + 1) % n == j || (j + 1) % n == i {
+                    let (q, r, s) = if (i + 1) % n == j {
+                        (a, b, d)
+                    } else {
+                        (c, d, b)
+                    };
+                    orient(q, r, s) == 0.0 && (s - r).dot(&(q - r)) > 0.0
+                } else {
+                    segments_meet(a, b, c, d)
+                }
+            })
+        })
+    }
+
+    #[test]
+    fn self_intersection_agrees_with_every_pair() {
+        // random star-shaped polygons with a few points moved at random (simple or not),
+        // on a coarse lattice so that touching and collinear cases occur
+        let mut state = 12345u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut found = [0usize; 2];
+        for _ in 0..3000 {
+            let n = 3 + (next() * 40.0) as usize;
+            let mut p: Vec<Vec2> = (0..n)
+                .map(|k| {
+                    let t = k as f64 / n as f64 * std::f64::consts::TAU;
+                    let r = 5.0 + (next() * 5.0).round();
+                    v((r * t.cos()).round(), (r * t.sin()).round())
+                })
+                .collect();
+            if next() < 0.5 {
+                let k = (next() * n as f64) as usize;
+                p[k] = v(
+                    (next() * 20.0 - 10.0).round(),
+                    (next() * 20.0 - 10.0).round(),
+                );
+            }
+            let want = brute_force_self_intersection(&p);
+            let got = find_self_intersection(&p);
+            assert_eq!(got.is_some(), want, "{p:?}");
+            found[want as usize] += 1;
+        }
+        // both outcomes were exercised
+        assert!(found[0] > 300 && found[1] > 300, "{found:?}");
     }
 
     #[test]

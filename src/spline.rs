@@ -205,6 +205,58 @@ impl PeriodicSpline {
         )
     }
 
+    /// Calls `f(k, C(x_k), C'(x_k))` at the `per_span · M` parameters `x_k = k / (per_span M)`,
+    /// in order: the basis weights of the `per_span` local coordinates are computed once and
+    /// shared by every span (much cheaper than evaluating each point on its own).
+    pub fn for_each_sample(&self, per_span: usize, mut f: impl FnMut(usize, Vec2, Vec2)) {
+        let per = per_span.max(1);
+        let m = self.len();
+        let weights: Vec<([f64; 4], [f64; 4])> = (0..per)
+            .map(|j| {
+                let u = j as f64 / per as f64;
+                (basis(u), basis_d1(u))
+            })
+            .collect();
+        let scale = m as f64;
+        for i in 0..m {
+            for (j, (w, wd)) in weights.iter().enumerate() {
+                f(i * per + j, self.blend(i, w), self.blend(i, wd) * scale);
+            }
+        }
+    }
+
+    /// [`PeriodicSpline::for_each_sample`] for the derivative alone: `f(k, C'(x_k))`.
+    pub fn for_each_derivative(&self, per_span: usize, mut f: impl FnMut(usize, Vec2)) {
+        let per = per_span.max(1);
+        let m = self.len();
+        let weights: Vec<[f64; 4]> = (0..per).map(|j| basis_d1(j as f64 / per as f64)).collect();
+        let scale = m as f64;
+        for i in 0..m {
+            for (j, wd) in weights.iter().enumerate() {
+                f(i * per + j, self.blend(i, wd) * scale);
+            }
+        }
+    }
+
+    /// First and second derivatives at the `per_span · M` parameters `(k + ½) / (per_span M)`
+    /// (midpoints of an even grid), in order, with weights shared by every span.
+    fn for_each_midpoint_d1_d2(&self, per_span: usize, mut f: impl FnMut(usize, Vec2, Vec2)) {
+        let per = per_span.max(1);
+        let m = self.len();
+        let weights: Vec<([f64; 4], [f64; 4])> = (0..per)
+            .map(|j| {
+                let u = (j as f64 + 0.5) / per as f64;
+                (basis_d1(u), basis_d2(u))
+            })
+            .collect();
+        let (s1, s2) = (m as f64, (m * m) as f64);
+        for i in 0..m {
+            for (j, (w1, w2)) in weights.iter().enumerate() {
+                f(i * per + j, self.blend(i, w1) * s1, self.blend(i, w2) * s2);
+            }
+        }
+    }
+
     /// Arc length, by 5-point Gauss–Legendre quadrature on each span.
     pub fn length(&self) -> f64 {
         const NODES: [f64; 5] = [
@@ -460,7 +512,9 @@ pub struct FitOptions {
     /// on the control polygon's second differences is increased until the RMS residual
     /// reaches this value.
     pub smoothing: Option<f64>,
-    /// Rounds of parameter correction (points re-projected onto the curve, then refit).
+    /// Rounds of parameter correction (points re-projected onto the curve, then refit);
+    /// default 1: after the knot adaptation (which already fits to projected parameters) a
+    /// second round changes the fit far less than the first.
     /// At most [`MAX_PARAMETER_CORRECTIONS`] rounds are run: a larger value is capped (the
     /// correction has converged long before; the cap bounds the work).
     pub parameter_correction: usize,
@@ -483,7 +537,7 @@ impl Default for FitOptions {
         Self {
             control_points: None,
             smoothing: None,
-            parameter_correction: 2,
+            parameter_correction: 1,
             adaptive_knots: true,
             regularization: 1e-10,
         }
@@ -537,30 +591,51 @@ fn assemble(
     let mut a = CyclicBand::zeros(m);
     let mut rhs = vec![[0.0; 2]; m];
     let mf = m as f64;
+    // Consecutive points mostly fall in the same knot span: their products are summed in a
+    // local 4×4 block (upper triangle) and added to the band once per run of points.
+    let mut span = usize::MAX;
+    let mut block = [[0.0f64; 4]; 4];
+    let mut b = [[0.0f64; 2]; 4];
+    let flush = |span: usize,
+                 block: &[[f64; 4]; 4],
+                 b: &[[f64; 2]; 4],
+                 a: &mut CyclicBand,
+                 rhs: &mut [[f64; 2]]| {
+        if span == usize::MAX {
+            return;
+        }
+        // rows span-1 .. span+2 modulo m
+        for r in 0..4 {
+            let row = (span + m - 1 + r) % m;
+            rhs[row][0] += b[r][0];
+            rhs[row][1] += b[r][1];
+            // A[row][row + d] is stored at upper[row][d]: consecutive indices modulo m
+            let up = &mut a.upper[row];
+            for d in 0..(4 - r) {
+                up[d] += block[r][r + d];
+            }
+        }
+    };
     for (p, &t) in points.iter().zip(params) {
         let tw = t - fast_floor(t);
         let s = tw * mf;
-        let i = (s as usize).min(m - 1);
+        let i = ((s as i64).max(0) as usize).min(m - 1);
+        if i != span {
+            flush(span, &block, &b, &mut a, &mut rhs);
+            span = i;
+            block = [[0.0; 4]; 4];
+            b = [[0.0; 2]; 4];
+        }
         let w = basis(s - i as f64);
-        let i0 = if i == 0 { m - 1 } else { i - 1 };
-        let idx = [
-            i0,
-            i,
-            if i + 1 >= m { i + 1 - m } else { i + 1 },
-            if i + 2 >= m { i + 2 - m } else { i + 2 },
-        ];
-        for a_ in 0..4 {
-            let r = idx[a_];
-            rhs[r][0] += w[a_] * p.x;
-            rhs[r][1] += w[a_] * p.y;
-            // A[idx[a_]][idx[a_ + d]] is stored at upper[idx[a_]][d]: the four indices are
-            // consecutive modulo m, so the cyclic distance is exactly d
-            let row = &mut a.upper[r];
-            for d in 0..(4 - a_) {
-                row[d] += w[a_] * w[a_ + d];
+        for r in 0..4 {
+            b[r][0] += w[r] * p.x;
+            b[r][1] += w[r] * p.y;
+            for c in r..4 {
+                block[r][c] += w[r] * w[c];
             }
         }
     }
+    flush(span, &block, &b, &mut a, &mut rhs);
     if penalty > 0.0 {
         // D^T D for periodic second differences: 6 on the diagonal, -4 and 1 off it.
         for row in a.upper.iter_mut() {
@@ -606,7 +681,7 @@ fn correct_params(spline: &PeriodicSpline, points: &[Vec2], params: &mut [f64]) 
     }
 }
 
-/// Rounds of knot adaptation.
+/// Rounds of knot adaptation (the second still pays on curves whose curvature varies much).
 const ADAPTIVE_ROUNDS: usize = 2;
 /// L2-optimal knot density exponent for cubics: `|C''''|^(2/9)`.
 const DENSITY_EXPONENT: f64 = 2.0 / 9.0;
@@ -624,13 +699,11 @@ fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
     let n = m * Q;
     let mut kappa = Vec::with_capacity(n);
     let mut speed = Vec::with_capacity(n);
-    for j in 0..n {
-        let x = (j as f64 + 0.5) / n as f64;
-        let (_, d1, d2) = spline.eval2(x);
+    spline.for_each_midpoint_d1_d2(Q, |_, d1, d2| {
         let sp = d1.norm();
         kappa.push((d1.x * d2.y - d1.y * d2.x) / (sp * sp * sp));
         speed.push(sp / n as f64); // arc length per sample step
-    }
+    });
     let at = |v: &Vec<f64>, k: isize| v[k.rem_euclid(n as isize) as usize];
     let mut c4 = vec![0.0; n];
     for j in 0..n as isize {
@@ -742,14 +815,14 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
     } else {
         options.parameter_correction.min(MAX_PARAMETER_CORRECTIONS)
     };
-    let (spline, mut params) = match options.smoothing.filter(|&s| s > 0.0) {
+    let (spline, mut params, rms) = match options.smoothing.filter(|&s| s > 0.0) {
         Some(target) => {
             // Smallest roughness penalty whose fit (with its parameter correction) leaves the
             // target RMS residual: bisection on a log scale (the residual grows with the
             // penalty). Knots stay uniform: smoothing is for noisy points.
             let plain = corrected_fit(points, chord.clone(), m, ridge, corrections)?;
             if plain.2 >= target {
-                (plain.0, plain.1)
+                plain
             } else {
                 let scale = n as f64 / m as f64 * (m as f64).powi(4) / 1e4;
                 // the penalty stays below 1e8 times the data term so the system stays definite
@@ -763,7 +836,7 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
                     corrections,
                 )?;
                 if at_top.2 <= target {
-                    (at_top.0, at_top.1)
+                    at_top
                 } else {
                     for _ in 0..30 {
                         let mid = 0.5 * (lo + hi);
@@ -780,19 +853,22 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
                             hi = mid;
                         }
                     }
-                    let f = corrected_fit(
+                    corrected_fit(
                         points,
                         chord.clone(),
                         m,
                         scale * 10f64.powf(lo) + ridge,
                         corrections,
-                    )?;
-                    (f.0, f.1)
+                    )?
                 }
             }
         }
         None if options.adaptive_knots && !sparse => {
-            let (uniform, uniform_params, uniform_rms) = corrected_fit(points, chord, m, ridge, 1)?;
+            // one solve on chord-length parameters, the points projected onto it
+            let uniform = PeriodicSpline::new(solve_ctrl(points, &chord, m, ridge)?)?;
+            let mut uniform_params = chord;
+            correct_params(&uniform, points, &mut uniform_params);
+            let uniform_rms = residual_rms(&uniform, points, &uniform_params);
             let (mut spline, mut params) = (uniform.clone(), uniform_params.clone());
             for _ in 0..ADAPTIVE_ROUNDS {
                 let map = knot_density_map(&spline);
@@ -808,21 +884,18 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
                 correct_params(&spline, points, &mut params);
             }
             // keep uniform knots where adaptation does not pay (flat residuals, e.g. noise)
-            if residual_rms(&spline, points, &params) > uniform_rms {
-                spline = uniform;
-                params = uniform_params;
+            let rms = residual_rms(&spline, points, &params);
+            if rms > uniform_rms {
+                (uniform, uniform_params, uniform_rms)
+            } else {
+                (spline, params, rms)
             }
-            (spline, params)
         }
-        None => {
-            let f = corrected_fit(points, chord, m, ridge, corrections)?;
-            (f.0, f.1)
-        }
+        None => corrected_fit(points, chord, m, ridge, corrections)?,
     };
     for t in &mut params {
         *t -= t.floor();
     }
-    let rms = residual_rms(&spline, points, &params);
     Ok(Fit {
         spline,
         params,

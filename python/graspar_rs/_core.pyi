@@ -82,7 +82,7 @@ class Contour:
         smoothing: Optional[float] = None,
         control_points: Optional[int] = None,
         adaptive_knots: bool = True,
-        parameter_correction: int = 2,
+        parameter_correction: int = 1,
     ) -> Contour: ...
     @staticmethod
     def from_mask(

@@ -379,8 +379,8 @@ fn equal_range(
 
 /// Bowls of one branch. `tol` is the persistence below which bowls are merged, `flat` the δ
 /// tolerance of the equally good orientations (both normalised). A closed branch whose δ
-/// varies by less than `tol` has no bowl but is one flat grasp: every orientation it
-/// reaches is as good (on a circle, every orientation); it is reported at its lowest
+/// varies by less than `tol`, or by less than `flat`, is one flat grasp: every orientation
+/// it reaches is as good (on a circle, every orientation); it is reported at its lowest
 /// stationary triangle.
 fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
     let nodes = &br.nodes;
@@ -408,7 +408,18 @@ fn bowls(m: &Manifold<'_>, br: &Branch, tol: f64, flat: f64) -> Vec<Bowl> {
     prune(&mut ext, tol, cyclic);
     let ne = ext.len();
     let half = 0.5 * THETA_PERIOD;
-    if ne < 2 {
+    // A closed branch whose δ stays within the flatness tolerance is one flat grasp, however
+    // many shallow bowls it holds: which of them is lowest is below what the outline can
+    // tell (and on a symmetric outline a matter of rounding).
+    let (lowest, highest) = nodes
+        .iter()
+        .map(|nd| nd.delta)
+        .chain(refined.iter().map(|e| e.value))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    let flat_branch = cyclic && highest - lowest < flat;
+    if ne < 2 || flat_branch {
         if !cyclic {
             return Vec::new();
         }

@@ -35,7 +35,7 @@ impl PyContour {
 impl PyContour {
     /// Least-squares periodic cubic B-spline through an ordered closed polygon.
     #[staticmethod]
-    #[pyo3(signature = (points, *, smoothing=None, control_points=None, adaptive_knots=true, parameter_correction=2))]
+    #[pyo3(signature = (points, *, smoothing=None, control_points=None, adaptive_knots=true, parameter_correction=1))]
     fn from_points(
         py: Python<'_>,
         points: &Bound<'_, PyAny>,

@@ -69,14 +69,19 @@ def test_plan_is_equivariant_under_similarities(c, a, s, tx, ty, reverse):
     p1 = gr.plan_2d(gr.Contour.from_points(moved), UNLIMITED)
     assert len(p0) == len(p1)
     for g in p0.grasps:
+        if g.orientation_free:
+            # a flat landscape: any of its equally good triangles is the answer, so only
+            # its δ (within the plan's tolerance) and the freedom carry over
+            h = min(p1.grasps, key=lambda h: abs(h.delta - s * g.delta))
+            assert h.orientation_free
+            assert abs(h.delta - s * g.delta) <= p1.delta_tolerance
+            continue
         want = s * rotate(g.center, a) + [tx, ty]
         h = min(p1.grasps, key=lambda h: np.linalg.norm(h.center - want))
         assert np.linalg.norm(h.center - want) < 1e-6 * s
         assert h.delta == pytest.approx(s * g.delta, rel=1e-7)
         assert h.kind == g.kind
-        assert h.orientation_free == g.orientation_free
-        if g.orientation_free:
-            continue  # a circle: every orientation is the answer
+        assert not h.orientation_free
         # the orientation turns with the contour (modulo the fingers' 120° symmetry)
         dth = (h.theta - g.theta - a) % (2 * np.pi / 3)
         assert min(dth, 2 * np.pi / 3 - dth) < 1e-5
