@@ -124,15 +124,19 @@ def plan_rows(quick):
         samples = contour.sample(2048)
         ours_t, plan = measure(lambda: gr.plan_2d(contour, gripper), repeats=5 if quick else 9)
         ref_t, ref = measure(lambda: plan_reference(samples), repeats=1 if quick else 3, min_time=0.0)
-        if plan.best is not None and ref.best is not None:
-            diff = abs(ref.best.delta - plan.best.delta) / plan.best.delta
-            acc_ref = f"{len(ref.grasps)} bowls, best δ {diff:.0e}"
+        # the same bowls: every bottom's δ, sorted, against the reference's (the two rank
+        # them by different rules, so their "best" need not be the same bowl)
+        ours_d = np.sort([g.delta for g in plan.grasps])
+        ref_d = np.sort([g.delta for g in ref.grasps])
+        if len(ours_d) == len(ref_d) and len(ours_d):
+            diff = float(np.max(np.abs(ours_d - ref_d) / ours_d))
+            acc_ref = f"{len(ref.grasps)} bowls, every δ to {diff:.0e}"
         else:
-            acc_ref = f"{len(ref.grasps)} bowls, best: {'none' if ref.best is None else ref.best.delta}"
+            acc_ref = f"{len(ref.grasps)} bowls"
         out.append(
             row(
                 "plan_2d", f"{name} n={n}", "NumPy/SciPy reference planner", ours_t, ref_t,
-                "bowls; rel. diff. of best δ", f"{len(plan.grasps)} bowls", acc_ref, target=100.0,
+                "bowls; largest rel. diff. of a bottom's δ", f"{len(plan.grasps)} bowls", acc_ref, target=100.0,
                 branches=plan.branches,
             )
         )
