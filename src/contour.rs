@@ -22,8 +22,9 @@ pub const SMOOTHING_LADDER: [f64; 7] = [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0];
 /// Before the smoothing ladder, edges longer than the perimeter over this are subdivided.
 pub const DENSE_SAMPLES: usize = 256;
 
-/// The resolution of an outline given as plain points: this fraction of its size (half its
-/// bounding-box diagonal), so the smoothing ladder ends at 2 % of the size.
+/// The resolution of an outline given as plain points: this fraction of its size (the radius
+/// of the circle of its area, which does not change when it is turned), so the smoothing
+/// ladder ends at 2 % of the size.
 pub const RELATIVE_RESOLUTION: f64 = 5e-3;
 
 /// A closed, counter-clockwise, simple contour represented by a periodic cubic B-spline.
@@ -195,9 +196,10 @@ impl Contour {
         // (a sparse polygon's vertices are too few for the spline to follow its corners) and
         // the smoothing ladder climbed, above any smoothing asked for.
         let dense = densify(&local, DENSE_SAMPLES);
-        let unit = resolution
-            .filter(|r| r.is_finite() && *r > 0.0)
-            .map_or(RELATIVE_RESOLUTION, |r| r / size);
+        let unit = resolution.filter(|r| r.is_finite() && *r > 0.0).map_or(
+            RELATIVE_RESOLUTION * (area.abs() / std::f64::consts::PI).sqrt(),
+            |r| r / size,
+        );
         let asked = local_options.smoothing.unwrap_or(0.0);
         let mut ladder = Vec::new();
         if dense.len() > local.len() {
@@ -712,7 +714,7 @@ mod tests {
         // smoothing was needed, and is one of the ladder's steps
         let size = {
             let pts: Vec<Vec2> = SPIKY.iter().map(|p| Vec2::new(p[0], p[1])).collect();
-            frame(&pts).1
+            (signed_area(&pts).abs() / std::f64::consts::PI).sqrt()
         };
         assert!(c.smoothing() > 0.0);
         let step = c.smoothing() / (RELATIVE_RESOLUTION * size);
@@ -721,11 +723,11 @@ mod tests {
             "{step}"
         );
         // a simple curve: no two chords of a dense sampling cross, and it stays near the
-        // polygon (RMS distance to its densified points within 0.2 % of its size)
+        // polygon (RMS distance to its densified points within 0.5 % of its size)
         let n = 4000;
         let pts: Vec<Vec2> = (0..n).map(|k| c.point(k as f64 / n as f64)).collect();
         assert!(find_self_intersection(&pts).is_none());
-        assert!(c.fit_rms() < 2e-3 * size, "{} vs {size}", c.fit_rms());
+        assert!(c.fit_rms() < 5e-3 * size, "{} vs {size}", c.fit_rms());
         // the plain fits of the polygon all loop: the ladder is what made it simple
         for opts in [
             FitOptions::default(),

@@ -526,8 +526,10 @@ pub struct FitOptions {
     pub adaptive_knots: bool,
     /// Weight of a second-difference penalty on the control polygon, relative to the data
     /// term: it keeps knot spans that hold few or no points from oscillating, at the price
-    /// of a bias of about this relative size where the curve bends. The default, 1e-10, is
-    /// below any fit's precision; `Contour::from_points` retries with 1e-6 when a fit of
+    /// of a bias of about this relative size where the curve bends. The default, 1e-8, is
+    /// below any fit's precision, yet bounds how much a span that holds no point (adaptive
+    /// knots crowd a sharp corner) amplifies rounding: a turned or mirrored outline gets the
+    /// same fit to about 1e-9. `Contour::from_points` retries with 1e-6 when a fit of
     /// sparsely sampled points loops on itself.
     pub regularization: f64,
 }
@@ -539,7 +541,7 @@ impl Default for FitOptions {
             smoothing: None,
             parameter_correction: 1,
             adaptive_knots: true,
-            regularization: 1e-10,
+            regularization: 1e-8,
         }
     }
 }

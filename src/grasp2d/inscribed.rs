@@ -377,52 +377,69 @@ impl Default for TraceOptions {
     }
 }
 
-const PLANE_OFFSET: f64 = 0.381_966_011_250_105;
-
 /// The seed planes: [`TraceOptions::seed_planes`] evenly spaced ones, and more where the
 /// contour turns fast (see [`TraceOptions::turn_per_plane`]), sorted, in `[0, 1)`.
-/// `tangents` are the contour's derivatives at evenly spaced parameters.
+/// `tangents` are the contour's derivatives at evenly spaced parameters. The set is the
+/// same for the reversed contour (read backwards), so a mirrored outline is seeded alike.
 fn seed_planes(tangents: &[Vec2], options: &TraceOptions) -> Vec<f64> {
     let kp = options.seed_planes.max(4);
-    let mut planes: Vec<f64> = (0..kp)
-        .map(|k| (k as f64 + PLANE_OFFSET) / kp as f64)
-        .collect();
+    // at half steps: x ↦ −x maps the set onto itself
+    let mut planes: Vec<f64> = (0..kp).map(|k| (k as f64 + 0.5) / kp as f64).collect();
     let limit = options.turn_per_plane;
-    if limit > 0.0 && limit.is_finite() {
-        // walk along the contour; wherever the tangent has turned by `limit` since the last
-        // plane, add one
-        let fine = tangents.len();
-        let mut next_even = 0usize;
-        let mut turned = 0.0;
-        let unit = |j: usize| {
-            let d = tangents[j % fine];
-            d / d.norm().max(f64::MIN_POSITIVE)
-        };
-        let mut prev = unit(0);
-        for j in 1..=fine {
-            let u = j as f64 / fine as f64;
-            let d = unit(j);
-            // the angle between neighbouring unit tangents (steps are short: its sine, or a
-            // right angle where they turn past one)
-            let (sin, cos) = (prev.perp(&d).abs(), prev.dot(&d));
-            turned += if cos > 0.0 {
+    if !(limit > 0.0 && limit.is_finite()) {
+        return planes;
+    }
+    let fine = tangents.len();
+    let unit = |j: usize| {
+        let d = tangents[j % fine];
+        d / d.norm().max(f64::MIN_POSITIVE)
+    };
+    // turning between neighbouring samples, placed midway between them (steps are short:
+    // its sine, or more than a right angle where they turn past one)
+    let turns: Vec<(f64, f64)> = (0..fine)
+        .map(|j| {
+            let (a, b) = (unit(j), unit(j + 1));
+            let (sin, cos) = (a.perp(&b).abs(), a.dot(&b));
+            let turn = if cos > 0.0 {
                 sin
             } else {
                 std::f64::consts::PI - sin
             };
-            prev = d;
-            while next_even < kp && planes[next_even] <= u {
-                next_even += 1;
-                turned = 0.0;
-            }
-            if turned > limit {
-                planes.push(u % 1.0);
-                turned = 0.0;
+            ((j as f64 + 0.5) / fine as f64, turn)
+        })
+        .collect();
+    // between each pair of even planes, as many more as the turning there holds limits,
+    // at equal shares of that turning
+    let mut extra = Vec::new();
+    for k in 0..kp {
+        let (a, b) = (
+            planes[k],
+            if k + 1 < kp {
+                planes[k + 1]
+            } else {
+                planes[0] + 1.0
+            },
+        );
+        let inside: Vec<(f64, f64)> = turns
+            .iter()
+            .flat_map(|&(u, t)| [(u, t), (u + 1.0, t)])
+            .filter(|&(u, _)| u >= a && u <= b)
+            .collect();
+        let total: f64 = inside.iter().map(|p| p.1).sum();
+        let count = (total / limit).floor() as usize;
+        let mut acc = 0.0;
+        let mut next = 1;
+        for &(u, t) in &inside {
+            acc += t;
+            while next <= count && acc >= total * next as f64 / (count + 1) as f64 {
+                extra.push(u - u.floor());
+                next += 1;
             }
         }
-        planes.sort_by(f64::total_cmp);
-        planes.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
     }
+    planes.extend(extra);
+    planes.sort_by(f64::total_cmp);
+    planes.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
     planes
 }
 
@@ -483,6 +500,10 @@ fn hidden_extrema(a: &Node, b: &Node, len: f64) -> bool {
 /// below any gripper's closing radius, and would take ever smaller steps.
 pub const DELTA_FLOOR: f64 = 1e-3;
 
+/// Steps shorter than this may cross a neck of the manifold (two branches closer than the
+/// step): such a place is as good as a crossing of two branches, and the walk goes on.
+const NECK_FLOOR: f64 = 1e-9;
+
 /// How a walk along a branch ended.
 enum End {
     /// Back at the start: a closed loop.
@@ -532,6 +553,12 @@ impl Tracer<'_> {
         let (k0, s0) = start;
         let x0 = self.seeds[k0][s0].0;
         let mut nodes = vec![make_node(&self.m, x0, t0, None)];
+        // Orientation of the travel direction against the manifold's own tangent (the cross
+        // product of the Jacobian's rows). It cannot change along a branch; it does when a
+        // step crosses a narrow neck, where two branches nearly meet, onto the other one.
+        let canonical = |x: &X3| Manifold::tangent(&self.m.eval(x));
+        let mut orient =
+            canonical(&x0).is_none_or(|c| c[0] * t0[0] + c[1] * t0[1] + c[2] * t0[2] > 0.0);
         let mut h = self.h_max;
         // the direction in which the walk leaves the start's plane
         let start_dir = t0[0] >= 0.0;
@@ -572,10 +599,16 @@ impl Tracer<'_> {
                     }
                     let mut tn = Manifold::tangent(&e)?;
                     let dot = tn[0] * cur.t[0] + tn[1] * cur.t[1] + tn[2] * cur.t[2];
+                    let node_orient = dot >= 0.0;
                     if dot < 0.0 {
                         tn = tn.map(|v| -v);
                     }
                     if dot.abs() < COS_MAX {
+                        return None;
+                    }
+                    // a step that landed on the other side of a neck: shorter steps go
+                    // round it (below a floor the neck is taken for a crossing of branches)
+                    if node_orient != orient && h > NECK_FLOOR {
                         return None;
                     }
                     let node = node_at(&e, y, tn, Some(cur.theta));
@@ -586,9 +619,9 @@ impl Tracer<'_> {
                     if h > 1e-7 && hidden_extrema(&cur, &node, len) {
                         return None;
                     }
-                    Some((node, iters, dot.abs()))
+                    Some((node, iters, dot.abs(), node_orient))
                 });
-            let Some((node, iters, dot)) = accepted else {
+            let Some((node, iters, dot, node_orient)) = accepted else {
                 h *= 0.5;
                 if h < self.h_min {
                     return Err(Error::numerical(
@@ -598,6 +631,7 @@ impl Tracer<'_> {
                 }
                 continue;
             };
+            orient = node_orient;
             // seed-plane crossings of each coordinate
             let len = (0..3)
                 .map(|k| (node.x[k] - cur.x[k]).powi(2))
@@ -804,6 +838,15 @@ fn on_branch(m: &Manifold<'_>, b: &Branch, x: &X3, reach: f64) -> bool {
         let f = (target - near.x[j]) / near.t[j];
         let mut z = [0, 1, 2].map(|k| near.x[k] + f * near.t[k]);
         z[j] = target;
+        // The branch's tangent from the nearest node must itself pass close to `x`: a point
+        // of a small branch nearby would otherwise be reached by Newton's method from this
+        // one and taken for it (node steps turn the tangent by at most 0.2 rad).
+        let off = (0..3)
+            .map(|k| wrap_half(z[k] - y[k]).abs())
+            .fold(0.0f64, f64::max);
+        if off > 0.3 * f.abs().max(1e-3 * reach) + 0.25 * f * f / reach.max(f64::MIN_POSITIVE) {
+            continue;
+        }
         if m.solve_fixed(&mut z, j) && (0..3).all(|k| wrap_half(z[k] - y[k]).abs() < 1e-7) {
             return true;
         }
