@@ -256,8 +256,12 @@ def main(argv: Optional[List[str]] = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="directory for plan.json and plan.png")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--open-radius", type=float, default=None, help="gripper's open radius (default: the image size)")
-    p.add_argument("--closed-radius", type=float, default=0.0, help="gripper's closed radius (default 0)")
-    p.add_argument("--finger-radius", type=float, default=0.0, help="finger radius (default 0)")
+    p.add_argument(
+        "--closed-radius", type=float, required=True,
+        help="gripper's closed radius, in the units of --pixel-size (required: a gripper that closes to a point "
+        "and has point fingers would plan grasps on details of the outline that no real finger can hold)",
+    )
+    p.add_argument("--finger-radius", type=float, required=True, help="finger radius, in the units of --pixel-size (required)")
     p.add_argument("--threshold", type=float, default=None, help="grey level threshold (default: Otsu)")
     p.add_argument("--polarity", choices=("auto", "bright", "dark"), default="auto", help="object brighter or darker than the background")
     p.add_argument("--allow-border", action="store_true", help="accept an object that touches the image border")

@@ -11,6 +11,10 @@ import pytest
 from graspar_rs.__main__ import main
 from graspar_rs.simulation import FakeCamera, camera_start, paper_mineral
 
+# the gripper's radii are required (there is no default gripper): a closed radius and a
+# finger radius in plane units
+RADII = ["--closed-radius", 0.5, "--finger-radius", 0.5]
+
 
 def run(args, capsys):
     code = main([str(a) for a in args])
@@ -58,7 +62,7 @@ def test_plan_png_and_npy(tmp_path, capsys, camera_image):
     deltas = []
     for path in (png, npy):
         out = tmp_path / ("out_" + path.suffix[1:])
-        code, stdout, _ = run(["plan", path, "--pixel-size", ps, "--out", out, "--finger-radius", 1.5], capsys)
+        code, stdout, _ = run(["plan", path, "--pixel-size", ps, "--out", out, "--closed-radius", 0.5, "--finger-radius", 1.5], capsys)
         assert code == 0, stdout
         assert (out / "plan.png").stat().st_size > 10_000
         result = json.loads((out / "plan.json").read_text())
@@ -66,7 +70,7 @@ def test_plan_png_and_npy(tmp_path, capsys, camera_image):
         deltas.append(result["best"]["delta"])
     # the PNG goes through an 8-bit colour map and back: the same plan to a fraction of a pixel
     assert deltas[0] == pytest.approx(deltas[1], abs=0.2 * ps)
-    code, stdout, _ = run(["plan", npy, "--pixel-size", ps, "--json"], capsys)
+    code, stdout, _ = run(["plan", npy, "--pixel-size", ps, "--json", "--closed-radius", 0.5, "--finger-radius", 0], capsys)
     assert code == 0
     assert json.loads(stdout)["best"]["delta"] == pytest.approx(deltas[1] - 1.5, rel=1e-3)
 
@@ -75,35 +79,38 @@ def test_plan_failures_have_exit_codes(tmp_path, capsys, camera_image):
     img, ps = camera_image
     npy = tmp_path / "lump.npy"
     np.save(npy, img)
-    code, _, err = run(["plan", tmp_path / "missing.png", "--pixel-size", 1], capsys)
+    code, _, err = run(["plan", tmp_path / "missing.png", "--pixel-size", 1, *RADII], capsys)
     assert code == 3 and "no such file" in err
     bad = tmp_path / "broken.png"
     bad.write_bytes(b"not an image at all")
-    code, _, err = run(["plan", bad, "--pixel-size", 1], capsys)
+    code, _, err = run(["plan", bad, "--pixel-size", 1, *RADII], capsys)
     assert code == 3 and "cannot read" in err
-    code, _, err = run(["plan", tmp_path, "--pixel-size", 1], capsys)
+    code, _, err = run(["plan", tmp_path, "--pixel-size", 1, *RADII], capsys)
     assert code == 3 and "directory" in err
-    code, _, err = run(["plan", npy, "--pixel-size", 0], capsys)
+    code, _, err = run(["plan", npy, "--pixel-size", 0, *RADII], capsys)
     assert code == 2 and "pixel-size" in err
     code, _, err = run(["plan", npy], capsys)
     assert code == 2
+    # the radii are asked for
+    code, _, err = run(["plan", npy, "--pixel-size", 1], capsys)
+    assert code == 2 and "--closed-radius" in err and "--finger-radius" in err
     empty = tmp_path / "empty.npy"
     np.save(empty, np.zeros((64, 64), dtype=np.uint8))
-    code, _, err = run(["plan", empty, "--pixel-size", 1], capsys)
+    code, _, err = run(["plan", empty, "--pixel-size", 1, *RADII], capsys)
     assert code == 2 and "error:" in err
     cube = tmp_path / "cube.npy"
     np.save(cube, np.zeros((4, 4, 4, 4)))
-    code, _, err = run(["plan", cube, "--pixel-size", 1], capsys)
+    code, _, err = run(["plan", cube, "--pixel-size", 1, *RADII], capsys)
     assert code == 2
     # a gripper that cannot close on the lump: no feasible grasp is exit code 1
-    code, stdout, err = run(["plan", npy, "--pixel-size", ps, "--open-radius", 2.0], capsys)
+    code, stdout, err = run(["plan", npy, "--pixel-size", ps, "--open-radius", 2.0, *RADII], capsys)
     assert code == 1 and "no feasible grasp" in err
-    code, stdout, _ = run(["plan", npy, "--pixel-size", ps, "--open-radius", 2.0, "--json"], capsys)
+    code, stdout, _ = run(["plan", npy, "--pixel-size", ps, "--open-radius", 2.0, "--json", *RADII], capsys)
     assert code == 1 and json.loads(stdout)["best"] is None
 
 
 def test_module_entry_point(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "graspar_rs", "plan", str(tmp_path / "nope.npy"), "--pixel-size", "1"],
+    r = subprocess.run([sys.executable, "-m", "graspar_rs", "plan", str(tmp_path / "nope.npy"), "--pixel-size", "1", *map(str, RADII)],
                        capture_output=True, text=True)
     assert r.returncode == 3 and "no such file" in r.stderr
     r = subprocess.run([sys.executable, "-m", "graspar_rs"], capture_output=True, text=True)
