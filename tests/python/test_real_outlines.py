@@ -25,3 +25,11 @@ def test_stone_masks_have_a_feasible_bowl(key, quarter_turns):
     a1 = gr.algorithm1(contour, GRIPPER)
     if a1 is not None and a1.kind == "feasible":
         assert min(g.delta for g in feasible) <= a1.delta * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("key", sorted(STONES.keys()))
+def test_stone_masks_plan_the_same_at_every_quarter_turn(key):
+    plans = [gr.plan_2d(gr.Contour.from_mask(np.rot90(STONES[key], q), pixel_size=0.5), GRIPPER) for q in range(4)]
+    first = sorted(g.delta for g in plans[0].grasps)
+    for plan in plans[1:]:
+        assert sorted(g.delta for g in plan.grasps) == pytest.approx(first, rel=1e-6)
