@@ -43,6 +43,23 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>> {
     std::fs::read(path).map_err(|e| bad(path, e.to_string()))
 }
 
+/// The first `N` numbers of an OFF line (anything after them is ignored).
+fn leading<T: std::str::FromStr + Copy + Default, const N: usize>(
+    path: &Path,
+    line: &str,
+    what: &str,
+) -> Result<[T; N]> {
+    let mut out = [T::default(); N];
+    let mut words = line.split_whitespace();
+    for slot in &mut out {
+        *slot = words
+            .next()
+            .and_then(|t| t.parse().ok())
+            .ok_or_else(|| bad(path, format!("bad {what} line {line:?}")))?;
+    }
+    Ok(out)
+}
+
 /// Object File Format: `OFF`, counts `nv nf ne`, `nv` lines of `x y z`, `nf` lines of
 /// `n i1 … in` (anything after the indices, such as a colour, is ignored); `#` comments.
 pub(super) fn read_off(path: &Path) -> Result<Arrays> {
@@ -69,31 +86,13 @@ pub(super) fn read_off(path: &Path) -> Result<Arrays> {
     } else {
         rest_of_first
     };
-    let counts: Vec<usize> = counts_line
-        .split_whitespace()
-        .take(2)
-        .map(|t| t.parse::<usize>())
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| bad(path, format!("bad counts line {counts_line:?}")))?;
-    if counts.len() < 2 {
-        return Err(bad(path, format!("bad counts line {counts_line:?}")));
-    }
-    let (nv, nf) = (counts[0], counts[1]);
+    let [nv, nf] = leading::<usize, 2>(path, counts_line, "counts")?;
     let mut vertices = Vec::with_capacity(nv.min(1 << 24));
     for i in 0..nv {
         let line = lines
             .next()
             .ok_or_else(|| bad(path, format!("the file ends at vertex {i} of {nv}")))?;
-        let v: Vec<f64> = line
-            .split_whitespace()
-            .take(3)
-            .map(|t| t.parse::<f64>())
-            .collect::<std::result::Result<_, _>>()
-            .map_err(|_| bad(path, format!("bad vertex line {line:?}")))?;
-        if v.len() < 3 {
-            return Err(bad(path, format!("bad vertex line {line:?}")));
-        }
-        vertices.push([v[0], v[1], v[2]]);
+        vertices.push(leading::<f64, 3>(path, line, "vertex")?);
     }
     let mut faces = Vec::with_capacity(nf.min(1 << 24));
     let mut poly: Vec<i64> = Vec::new();
