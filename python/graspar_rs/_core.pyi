@@ -513,6 +513,66 @@ class Contour:
     @property
     def size(self) -> float:
         """Radius of the circle of equal area, in plane units (the scale of relative tolerances)."""
+    def to_dict(self) -> Dict[str, object]:
+        """This Contour as plain values, ready for ``json.dumps``.
+
+        The dict holds its control points, the fit's RMS distance and smoothing (length, area and
+        the rest follow from them).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> sorted(contour.to_dict())
+        ['control_points', 'fit_rms', 'smoothing', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Contour:
+        """A Contour from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as :meth:`from_control_points`; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Contour
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+        ContourError
+            The control points do not make a simple closed curve.
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> gr.Contour.from_dict(json.loads(json.dumps(contour.to_dict(), allow_nan=False))) == contour
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Gripper:
@@ -574,6 +634,61 @@ class Gripper:
         >>> gr.Gripper(3.0, 0.5).admits(1.0)
         True
         """
+    def to_dict(self) -> Dict[str, object]:
+        """This Gripper as plain values, ready for ``json.dumps``.
+
+        The dict holds its three radii.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import graspar_rs as gr
+        >>> gripper = gr.Gripper(30.0, 5.0, 2.0)
+        >>> sorted(gripper.to_dict())
+        ['closed_radius', 'finger_radius', 'open_radius', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Gripper:
+        """A Gripper from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as the constructor; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Gripper
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import graspar_rs as gr
+        >>> gripper = gr.Gripper(30.0, 5.0, 2.0)
+        >>> gr.Gripper.from_dict(json.loads(json.dumps(gripper.to_dict(), allow_nan=False))) == gripper
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Grasp2D:
@@ -655,6 +770,66 @@ class Grasp2D:
     @property
     def quality(self) -> float:
         """Ranking score in [0, 1]: basin share of the period times depth / (depth + 0.01 δ)."""
+    def to_dict(self) -> Dict[str, object]:
+        """This Grasp2D as plain values, ready for ``json.dumps``.
+
+        The dict holds every attribute but the derived ``orientation_free``; ``kind`` as
+        ``'feasible'`` or ``'trap'``.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> grasp = gr.plan_2d(contour, gr.Gripper(3.0, 0.5)).best
+        >>> sorted(grasp.to_dict())
+        ['basin', 'branch', 'center', 'concurrency', 'contacts', 'delta', 'depth', 'escape', 'fingers', 'holds_centroid', 'kind', 'normals', 'params', 'quality', 'theta', 'theta_range', 'type', 'version', 'within_limits']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Grasp2D:
+        """A Grasp2D from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as its fields' kinds; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Grasp2D
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> grasp = gr.plan_2d(contour, gr.Gripper(3.0, 0.5)).best
+        >>> gr.Grasp2D.from_dict(json.loads(json.dumps(grasp.to_dict(), allow_nan=False))) == grasp
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Plan2D:
@@ -688,6 +863,66 @@ class Plan2D:
     def delta_tolerance(self) -> float:
         """δ tolerance of the grasps' theta_range, in the contour's units."""
     def __len__(self) -> int: ...
+    def to_dict(self) -> Dict[str, object]:
+        """This Plan2D as plain values, ready for ``json.dumps``.
+
+        The dict holds every grasp (:meth:`Grasp2D.to_dict`), the landscape (``theta``, ``delta``,
+        ``branch`` lists), ``branches`` and ``delta_tolerance``.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> plan = gr.plan_2d(contour, gr.Gripper(3.0, 0.5))
+        >>> sorted(plan.to_dict())
+        ['branches', 'delta_tolerance', 'grasps', 'landscape', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Plan2D:
+        """A Plan2D from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as its grasps and a landscape of equal-length lists; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Plan2D
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+        >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+        >>> plan = gr.plan_2d(contour, gr.Gripper(3.0, 0.5))
+        >>> gr.Plan2D.from_dict(json.loads(json.dumps(plan.to_dict(), allow_nan=False))) == plan
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Contacts3D:
@@ -753,6 +988,65 @@ class Contacts3D:
     @property
     def delta(self) -> float:
         """Finger-axis radius δ, in the caller's units."""
+    def to_dict(self) -> Dict[str, object]:
+        """This Contacts3D as plain values, ready for ``json.dumps``.
+
+        The dict holds the points, unit normals and directions, the grasp centre and δ.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> contacts = gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view)
+        >>> sorted(contacts.to_dict())
+        ['center', 'delta', 'directions', 'normals', 'points', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Contacts3D:
+        """A Contacts3D from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as the constructor; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Contacts3D
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+        ContactError
+            Degenerate contacts, or normals and directions that are not horizontal unit vectors.
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> contacts = gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view)
+        >>> gr.Contacts3D.from_dict(json.loads(json.dumps(contacts.to_dict(), allow_nan=False))) == contacts
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def plan_2d(
     contour: Contour, gripper: Gripper, *, min_depth: float = 1e-6, flat_tolerance: float = 1e-5
@@ -1138,6 +1432,61 @@ class CameraModel:
         >>> camera.project([[0.0, 0.0], [50.0, 0.0]], 400.0).tolist()
         [[320.0, 240.0], [420.0, 240.0]]
         """
+    def to_dict(self) -> Dict[str, object]:
+        """This CameraModel as plain values, ready for ``json.dumps``.
+
+        The dict holds ``fx``, ``fy``, ``cx`` and ``cy``.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import graspar_rs as gr
+        >>> camera = gr.CameraModel(600.0, 600.0, 320.0, 240.0)
+        >>> sorted(camera.to_dict())
+        ['cx', 'cy', 'fx', 'fy', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> CameraModel:
+        """A CameraModel from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as the constructor; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        CameraModel
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import graspar_rs as gr
+        >>> camera = gr.CameraModel(600.0, 600.0, 320.0, 240.0)
+        >>> gr.CameraModel.from_dict(json.loads(json.dumps(camera.to_dict(), allow_nan=False))) == camera
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class ImageObject:
@@ -1905,6 +2254,61 @@ class RotationSettings:
     @property
     def stationary_rate(self) -> float:
         """Rates at or below this are 'stationary'."""
+    def to_dict(self) -> Dict[str, object]:
+        """This RotationSettings as plain values, ready for ``json.dumps``.
+
+        The dict holds every setting (an infinite ``time_limit`` as ``'inf'``).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import graspar_rs as gr
+        >>> settings = gr.RotationSettings(max_iter=50)
+        >>> sorted(settings.to_dict())
+        ['equilibrate', 'iterative_refinement', 'max_iter', 'stationary_rate', 'time_limit', 'tol_feas', 'tol_gap_abs', 'tol_gap_rel', 'tol_infeas_abs', 'tol_infeas_rel', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> RotationSettings:
+        """A RotationSettings from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as the constructor; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        RotationSettings
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import graspar_rs as gr
+        >>> settings = gr.RotationSettings(max_iter=50)
+        >>> gr.RotationSettings.from_dict(json.loads(json.dumps(settings.to_dict(), allow_nan=False))) == settings
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class RotationStep:
@@ -1967,6 +2371,63 @@ class RotationStep:
     @property
     def normal_speeds(self) -> _FloatArray:
         """Z u*: speed of each contact along its inward normal, shape (3,) (non-negative: no penetration)."""
+    def to_dict(self) -> Dict[str, object]:
+        """This RotationStep as plain values, ready for ``json.dumps``.
+
+        The dict holds every attribute (NaN entries of a failed step as None).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> step = gr.rotation_step(gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view))
+        >>> sorted(step.to_dict())
+        ['axis', 'iterations', 'normal_speeds', 'origin', 'rate', 'solver_status', 'speeds', 'status', 'twist', 'type', 'version', 'weight_length']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> RotationStep:
+        """A RotationStep from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as its fields' kinds, ``status`` and ``solver_status`` among the named ones; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        RotationStep
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> step = gr.rotation_step(gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view))
+        >>> gr.RotationStep.from_dict(json.loads(json.dumps(step.to_dict(), allow_nan=False))) == step
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def grasp_matrix(points: _ArrayLike) -> _FloatArray:
     """The grasp matrix G = [I … I; C(p_1) … C(p_k)], C(p) the cross-product matrix of p.
@@ -2355,6 +2816,64 @@ class Mesh:
         >>> round(float(sphere.distance([[3.0, 0.0, 0.0]])[0]), 3)
         2.0
         """
+    def to_dict(self) -> Dict[str, object]:
+        """This Mesh as plain values, ready for ``json.dumps``.
+
+        The dict holds the vertices, the kept triangles and how many triangles construction was
+        given and dropped (the rest of the report follows from them).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import graspar_rs as gr
+        >>> mesh = gr.shapes.ellipsoid(3.0, 2.0, 1.5)
+        >>> sorted(mesh.to_dict())
+        ['degenerate_faces', 'duplicate_faces', 'faces', 'input_faces', 'type', 'version', 'vertices']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Mesh:
+        """A Mesh from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as the constructor; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Mesh
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+        MeshError
+            An unusable mesh, triangles that are not all kept, or counts that do not add up.
+
+        Examples
+        --------
+        >>> import json
+        >>> import graspar_rs as gr
+        >>> mesh = gr.shapes.ellipsoid(3.0, 2.0, 1.5)
+        >>> gr.Mesh.from_dict(json.loads(json.dumps(mesh.to_dict(), allow_nan=False))) == mesh
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Silhouette:
@@ -2469,6 +2988,63 @@ class Silhouette:
         >>> round(view.contour().area, 1)
         18.8
         """
+    def to_dict(self) -> Dict[str, object]:
+        """This Silhouette as plain values, ready for ``json.dumps``.
+
+        The dict holds the outline, the mesh edges under each outline segment (``offsets``,
+        ``sources``, ``rim``: what the rim depths and contacts are computed from), ``pieces``,
+        ``area``, ``rotation`` and ``candidate_edges``.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> sorted(view.to_dict())
+        ['area', 'candidate_edges', 'offsets', 'outline', 'pieces', 'rim', 'rotation', 'sources', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Silhouette:
+        """A Silhouette from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as consistent offsets, sources and rim edges; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Silhouette
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+        >>> gr.Silhouette.from_dict(json.loads(json.dumps(view.to_dict(), allow_nan=False))) == view
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def silhouette(mesh: Union[Mesh, _MeshLike], rotation: _ArrayLike) -> Silhouette:
     """The exact orthographic silhouette of ``mesh`` seen along Z_g.

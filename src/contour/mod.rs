@@ -83,6 +83,28 @@ impl Contour {
         Ok(c)
     }
 
+    /// A contour from what a saved one holds: its control points ([`Contour::control_points`],
+    /// counter-clockwise) and its fit's [`Contour::fit_rms`] and [`Contour::smoothing`].
+    /// Validated as [`Contour::from_control_points`]; equal to the saved contour.
+    ///
+    /// # Errors
+    /// As [`Contour::from_control_points`], and [`Error::Parameter`] for a negative or
+    /// non-finite `fit_rms` or `smoothing`.
+    pub(crate) fn from_parts(ctrl: &[[f64; 2]], fit_rms: f64, smoothing: f64) -> Result<Self> {
+        for (name, v) in [("fit_rms", fit_rms), ("smoothing", smoothing)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(Error::param(
+                    name,
+                    format!("must be finite and >= 0, got {v}"),
+                ));
+            }
+        }
+        let mut c = Self::from_control_points(ctrl)?;
+        c.rms = fit_rms;
+        c.smoothing = smoothing;
+        Ok(c)
+    }
+
     fn build(spline: PeriodicSpline, rms: f64, smoothing: f64) -> Result<Self> {
         let m = spline.len();
         let centroid = spline

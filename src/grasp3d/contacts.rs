@@ -149,6 +149,38 @@ impl Contacts3D {
         Ok(c)
     }
 
+    /// Contacts from what saved ones hold (points, unit normals and directions, centre, δ):
+    /// validated as [`Contacts3D::with_grasp`], and the saved unit vectors kept as they are
+    /// so that the contacts equal the saved ones bit for bit.
+    ///
+    /// # Errors
+    /// As [`Contacts3D::with_grasp`], and [`Error::Contacts`] for a normal or direction that
+    /// is not a horizontal unit vector.
+    pub(crate) fn from_parts(
+        points: [Vec3; 3],
+        normals: [Vec3; 3],
+        directions: [Vec3; 3],
+        center: Vector2<f64>,
+        delta: f64,
+    ) -> Result<Self> {
+        let mut c = Self::with_grasp(points, normals, directions, center, delta)?;
+        for (what, saved, unit) in [
+            ("normal", &normals, &c.normals),
+            ("direction", &directions, &c.directions),
+        ] {
+            for i in 0..3 {
+                if (saved[i] - unit[i]).norm() > 1e-12 {
+                    return Err(Error::Contacts {
+                        reason: format!("{what} {i} is not a horizontal unit vector"),
+                    });
+                }
+            }
+        }
+        c.normals = normals;
+        c.directions = directions;
+        Ok(c)
+    }
+
     /// Contact points on the rim.
     pub fn points(&self) -> &[Vec3; 3] {
         &self.points

@@ -38,7 +38,7 @@ use nalgebra::Matrix3;
 /// The silhouette of a mesh in a view: the counter-clockwise outline, with, for every
 /// outline segment, the mesh edges it lies on (for the rim depth, see
 /// [`Silhouette::depth_at`]).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Silhouette {
     pub(crate) outline: Vec<Vec2>,
     /// `rim[sources[offsets[k]..offsets[k + 1]]]` are the mesh edges under outline segment `k`
@@ -80,6 +80,71 @@ impl Silhouette {
     /// Number of candidate edges (mesh edges that can lie on the outline) in this view.
     pub fn candidate_edges(&self) -> usize {
         self.candidates
+    }
+
+    /// Checks a silhouette put together from saved parts: finite coordinates, at least three
+    /// outline vertices, `offsets` running from 0 to `sources.len()` without falling, every
+    /// source a rim edge, a finite rotation, a positive area and at least one piece.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::Parameter`] naming the part that is wrong.
+    pub(crate) fn validated(self) -> Result<Self> {
+        let bad = |name: &str, what: String| Err(Error::param(name, what));
+        if self.outline.len() < 3 {
+            return bad(
+                "outline",
+                format!("needs at least 3 points, got {}", self.outline.len()),
+            );
+        }
+        if let Some(i) = self
+            .outline
+            .iter()
+            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(Error::non_finite("outline", i));
+        }
+        if let Some(i) = self
+            .rim
+            .iter()
+            .position(|e| !e.iter().all(|p| p.iter().all(|c| c.is_finite())))
+        {
+            return Err(Error::non_finite("rim", i));
+        }
+        if self.offsets.len() != self.outline.len() + 1 {
+            return bad(
+                "offsets",
+                format!(
+                    "needs one more entry than the outline's {} points, got {}",
+                    self.outline.len(),
+                    self.offsets.len()
+                ),
+            );
+        }
+        if self.offsets[0] != 0
+            || self.offsets.windows(2).any(|w| w[1] < w[0])
+            || self.offsets.last().map(|&o| o as usize) != Some(self.sources.len())
+        {
+            return bad(
+                "offsets",
+                format!("must rise from 0 to the {} sources", self.sources.len()),
+            );
+        }
+        if let Some(&s) = self.sources.iter().find(|&&s| s as usize >= self.rim.len()) {
+            return bad(
+                "sources",
+                format!("{s} is not one of the {} rim edges", self.rim.len()),
+            );
+        }
+        if !self.rotation.iter().all(|c| c.is_finite()) {
+            return Err(Error::non_finite("rotation", 0));
+        }
+        if !(self.area > 0.0 && self.area.is_finite()) {
+            return bad("area", format!("must be finite and > 0, got {}", self.area));
+        }
+        if self.pieces == 0 {
+            return bad("pieces", "must be at least 1".into());
+        }
+        Ok(self)
     }
 
     /// Radius of the circle with the outline's area.

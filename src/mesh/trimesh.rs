@@ -102,6 +102,13 @@ impl std::fmt::Debug for Mesh {
     }
 }
 
+/// Meshes are equal when their arrays and reports are (the parry structures follow from them).
+impl PartialEq for Mesh {
+    fn eq(&self, other: &Self) -> bool {
+        self.vertices == other.vertices && self.faces == other.faces && self.report == other.report
+    }
+}
+
 /// Bit pattern of a position, with -0.0 read as 0.0.
 fn key(p: &[f64; 3]) -> [u64; 3] {
     p.map(|c| (c + 0.0).to_bits())
@@ -263,6 +270,48 @@ impl Mesh {
             out.push(t);
         }
         Self::new(vertices, out)
+    }
+
+    /// A mesh from what a saved one holds: its vertices, its kept triangles and the counts of
+    /// triangles its construction was given and dropped ([`MeshReport`]); equal to the saved
+    /// mesh.
+    ///
+    /// # Errors
+    /// As [`Mesh::new`], and [`Error::Mesh`] when the triangles are not all kept (they are not
+    /// a saved mesh's) or the counts do not add up.
+    pub(crate) fn from_parts(
+        vertices: Vec<[f64; 3]>,
+        faces: Vec<[u32; 3]>,
+        input_faces: usize,
+        degenerate_faces: usize,
+        duplicate_faces: usize,
+    ) -> Result<Self> {
+        let kept = faces.len();
+        let mut mesh = Self::new(vertices, faces)?;
+        if mesh.faces.len() != kept {
+            return Err(Error::Mesh {
+                reason: format!(
+                    "{} of the {kept} saved triangles are degenerate or repeated",
+                    kept - mesh.faces.len()
+                ),
+            });
+        }
+        if kept
+            .checked_add(degenerate_faces)
+            .and_then(|n| n.checked_add(duplicate_faces))
+            != Some(input_faces)
+        {
+            return Err(Error::Mesh {
+                reason: format!(
+                    "input_faces ({input_faces}) is not the {kept} kept triangles plus the \
+                     {degenerate_faces} degenerate and {duplicate_faces} duplicate ones"
+                ),
+            });
+        }
+        mesh.report.input_faces = input_faces;
+        mesh.report.degenerate_faces = degenerate_faces;
+        mesh.report.duplicate_faces = duplicate_faces;
+        Ok(mesh)
     }
 
     /// Vertex positions as given.

@@ -2,11 +2,13 @@
 
 use super::convert::{check_finite, detach, floats, rows, scalar_or_vector, vec2_array};
 use super::errors::input_error;
+use super::state::{self, In, Out};
 use crate::contour::Contour;
 use crate::geometry::Vec2;
 use crate::gripper::Gripper;
 use crate::spline::FitOptions;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// A closed counter-clockwise contour: a periodic cubic B-spline on ``x ∈ [0, 1)``.
 ///
@@ -538,6 +540,97 @@ impl PyContour {
         self.inner.size()
     }
 
+    /// This Contour as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds its control points, the fit's RMS distance and smoothing (length, area and
+    /// the rest follow from them).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> sorted(contour.to_dict())
+    /// ['control_points', 'fit_rms', 'smoothing', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let c = &self.inner;
+        Ok(Out::new(py, "Contour")?
+            .points2("control_points", c.control_points())?
+            .float("fit_rms", c.fit_rms())?
+            .float("smoothing", c.smoothing())?
+            .done())
+    }
+
+    /// A Contour from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as :meth:`from_control_points`; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Contour
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    /// ContourError
+    ///     The control points do not make a simple closed curve.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> gr.Contour.from_dict(json.loads(json.dumps(contour.to_dict(), allow_nan=False))) == contour
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Contour")?;
+        let ctrl = d.rows::<2>("control_points")?;
+        let inner = Contour::from_parts(&ctrl, d.float("fit_rms")?, d.float("smoothing")?)
+            .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let c = &self.inner;
+        state::hash_of(&[
+            c.num_control_points() as u64,
+            state::bits(c.area()),
+            state::bits(c.length()),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Contour(control_points={}, length={:.6}, area={:.6})",
@@ -626,6 +719,95 @@ impl PyGripper {
     /// True
     fn admits(&self, delta: f64) -> bool {
         self.inner.admits(delta)
+    }
+
+    /// This Gripper as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds its three radii.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import graspar_rs as gr
+    /// >>> gripper = gr.Gripper(30.0, 5.0, 2.0)
+    /// >>> sorted(gripper.to_dict())
+    /// ['closed_radius', 'finger_radius', 'open_radius', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let g = &self.inner;
+        Ok(Out::new(py, "Gripper")?
+            .float("open_radius", g.open_radius())?
+            .float("closed_radius", g.closed_radius())?
+            .float("finger_radius", g.finger_radius())?
+            .done())
+    }
+
+    /// A Gripper from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as the constructor; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Gripper
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import graspar_rs as gr
+    /// >>> gripper = gr.Gripper(30.0, 5.0, 2.0)
+    /// >>> gr.Gripper.from_dict(json.loads(json.dumps(gripper.to_dict(), allow_nan=False))) == gripper
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Gripper")?;
+        let inner = Gripper::new(
+            d.float("open_radius")?,
+            d.float("closed_radius")?,
+            d.float("finger_radius")?,
+        )
+        .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let g = &self.inner;
+        state::hash_of(&[
+            state::bits(g.open_radius()),
+            state::bits(g.closed_radius()),
+            state::bits(g.finger_radius()),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
     }
 
     fn __repr__(&self) -> String {

@@ -1,9 +1,11 @@
 //! 3D contacts for Python.
 
 use super::convert::{fixed_rows, matrix, vec2};
+use super::state::{self, In, Out};
 use crate::grasp3d::contacts::{Contacts3D, Vec3};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// Three rim contacts (finger order F1, F2, F3) in the gripper frame.
 ///
@@ -120,6 +122,99 @@ impl PyContacts3D {
     #[getter]
     fn delta(&self) -> f64 {
         self.inner.delta()
+    }
+
+    /// This Contacts3D as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the points, unit normals and directions, the grasp centre and δ.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> contacts = gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view)
+    /// >>> sorted(contacts.to_dict())
+    /// ['center', 'delta', 'directions', 'normals', 'points', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let c = &self.inner;
+        Ok(Out::new(py, "Contacts3D")?
+            .points3("points", c.points())?
+            .points3("normals", c.normals())?
+            .points3("directions", c.directions())?
+            .floats("center", &[c.center().x, c.center().y])?
+            .float("delta", c.delta())?
+            .done())
+    }
+
+    /// A Contacts3D from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as the constructor; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Contacts3D
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    /// ContactError
+    ///     Degenerate contacts, or normals and directions that are not horizontal unit vectors.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> contacts = gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view)
+    /// >>> gr.Contacts3D.from_dict(json.loads(json.dumps(contacts.to_dict(), allow_nan=False))) == contacts
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Contacts3D")?;
+        let [x, y] = d.floats_n::<2>("center")?;
+        let inner = Contacts3D::from_parts(
+            d.vec3s::<3>("points")?,
+            d.vec3s::<3>("normals")?,
+            d.vec3s::<3>("directions")?,
+            nalgebra::Vector2::new(x, y),
+            d.float("delta")?,
+        )
+        .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[state::bits(self.inner.delta())])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
     }
 
     fn __repr__(&self) -> String {

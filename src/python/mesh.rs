@@ -5,6 +5,8 @@ use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, vec2_ar
 use super::errors::{input_error, to_pyerr};
 use super::grasp3d::PyContacts3D;
 use super::plan::PyGrasp2D;
+use super::state::{self, In, Out};
+use crate::geometry::Vec3;
 use crate::mesh::{shapes, silhouette, Mesh, Silhouette};
 use crate::pipeline::contacts_3d;
 use crate::spline::FitOptions;
@@ -262,6 +264,117 @@ impl PyMesh {
         Ok(floats(py, d))
     }
 
+    /// This Mesh as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the vertices, the kept triangles and how many triangles construction was
+    /// given and dropped (the rest of the report follows from them).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import graspar_rs as gr
+    /// >>> mesh = gr.shapes.ellipsoid(3.0, 2.0, 1.5)
+    /// >>> sorted(mesh.to_dict())
+    /// ['degenerate_faces', 'duplicate_faces', 'faces', 'input_faces', 'type', 'version', 'vertices']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let m = &self.inner;
+        let r = m.report();
+        let faces: Vec<[u32; 3]> = m.faces().to_vec();
+        Ok(Out::new(py, "Mesh")?
+            .rows("vertices", m.vertices())?
+            .set("faces", faces)?
+            .set("input_faces", r.input_faces)?
+            .set("degenerate_faces", r.degenerate_faces)?
+            .set("duplicate_faces", r.duplicate_faces)?
+            .done())
+    }
+
+    /// A Mesh from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as the constructor; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Mesh
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    /// MeshError
+    ///     An unusable mesh, triangles that are not all kept, or counts that do not add up.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import graspar_rs as gr
+    /// >>> mesh = gr.shapes.ellipsoid(3.0, 2.0, 1.5)
+    /// >>> gr.Mesh.from_dict(json.loads(json.dumps(mesh.to_dict(), allow_nan=False))) == mesh
+    /// True
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Mesh")?;
+        let vertices = d.rows::<3>("vertices")?;
+        let faces: Vec<[u32; 3]> = int_rows3(&d.get("faces")?, "Mesh.from_dict: \"faces\"")?
+            .into_iter()
+            .map(|f| {
+                let mut t = [0u32; 3];
+                for (k, &i) in f.iter().enumerate() {
+                    t[k] = u32::try_from(i).map_err(|_| {
+                        d.err("faces", &format!("holds {i}, which is not a vertex index"))
+                    })?;
+                }
+                Ok(t)
+            })
+            .collect::<PyResult<_>>()?;
+        let (input, degenerate, duplicate) = (
+            d.int("input_faces")?,
+            d.int("degenerate_faces")?,
+            d.int("duplicate_faces")?,
+        );
+        let inner = py
+            .detach(|| Mesh::from_parts(vertices, faces, input, degenerate, duplicate))
+            .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let m = &self.inner;
+        state::hash_of(&[
+            m.vertices().len() as u64,
+            m.faces().len() as u64,
+            state::bits(m.size()),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+
     fn __repr__(&self) -> String {
         let r = self.inner.report();
         format!(
@@ -448,6 +561,122 @@ impl PySilhouette {
         let s = &self.inner;
         let inner = detach(py, || s.contour(&opts))?;
         Ok(PyContour { inner })
+    }
+
+    /// This Silhouette as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the outline, the mesh edges under each outline segment (``offsets``,
+    /// ``sources``, ``rim``: what the rim depths and contacts are computed from), ``pieces``,
+    /// ``area``, ``rotation`` and ``candidate_edges``.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> sorted(view.to_dict())
+    /// ['area', 'candidate_edges', 'offsets', 'outline', 'pieces', 'rim', 'rotation', 'sources', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.inner;
+        let rim: Vec<[f64; 6]> = s
+            .rim
+            .iter()
+            .map(|[a, b]| [a.x, a.y, a.z, b.x, b.y, b.z])
+            .collect();
+        let r = s.rotation();
+        let rotation: Vec<[f64; 3]> = (0..3).map(|i| [r[(i, 0)], r[(i, 1)], r[(i, 2)]]).collect();
+        Ok(Out::new(py, "Silhouette")?
+            .points2("outline", s.outline())?
+            .set("offsets", s.offsets.clone())?
+            .set("sources", s.sources.clone())?
+            .rows("rim", &rim)?
+            .set("pieces", s.pieces())?
+            .float("area", s.area())?
+            .rows("rotation", &rotation)?
+            .set("candidate_edges", s.candidate_edges())?
+            .done())
+    }
+
+    /// A Silhouette from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as consistent offsets, sources and rim edges; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Silhouette
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> gr.Silhouette.from_dict(json.loads(json.dumps(view.to_dict(), allow_nan=False))) == view
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Silhouette")?;
+        let outline = d.rows::<2>("outline")?;
+        let rim = d.rows::<6>("rim")?;
+        let r = d.rows_n::<3, 3>("rotation")?;
+        let inner = Silhouette {
+            outline: outline
+                .iter()
+                .map(|p| crate::geometry::Vec2::new(p[0], p[1]))
+                .collect(),
+            offsets: d.ints("offsets")?,
+            sources: d.ints("sources")?,
+            rim: rim
+                .iter()
+                .map(|e| [Vec3::new(e[0], e[1], e[2]), Vec3::new(e[3], e[4], e[5])])
+                .collect(),
+            pieces: d.int("pieces")?,
+            area: d.float("area")?,
+            rotation: Matrix3::from_fn(|i, j| r[i][j]),
+            candidates: d.int("candidate_edges")?,
+        }
+        .validated()
+        .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[
+            self.inner.outline().len() as u64,
+            state::bits(self.inner.area()),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
     }
 
     fn __repr__(&self) -> String {

@@ -10,6 +10,7 @@ mod mesh;
 mod plan;
 mod rgbd;
 mod rotation;
+mod state;
 mod vision;
 
 use pyo3::prelude::*;

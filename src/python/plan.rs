@@ -2,14 +2,15 @@
 
 use super::contour::{PyContour, PyGripper};
 use super::convert::{detach, fixed_rows, floats, matrix, rows, to_vec2, vec2};
+use super::state::{self, In, Out};
 use crate::geometry::Vec2;
 use crate::grasp2d::{
-    algorithm1, min_triangle_on_lines, plan_2d_with, translational_escape, Grasp2D, Plan2D,
-    PlanOptions,
+    algorithm1, min_triangle_on_lines, plan_2d_with, translational_escape, Grasp2D, GraspKind,
+    Landscape, Plan2D, PlanOptions,
 };
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyDict, PyTuple};
 
 /// A grasp at the bottom of one bowl of the δ(θ) landscape.
 ///
@@ -33,6 +34,64 @@ pub struct PyGrasp2D {
 
 fn rows3(v: &[Vec2; 3]) -> Vec<f64> {
     v.iter().flat_map(|p| [p.x, p.y]).collect()
+}
+
+fn grasp_dict<'py>(py: Python<'py>, g: &Grasp2D) -> PyResult<Bound<'py, PyDict>> {
+    Ok(Out::new(py, "Grasp2D")?
+        .points2("center", &[g.center])?
+        .float("theta", g.theta)?
+        .float("delta", g.delta)?
+        .points2("contacts", &g.contacts)?
+        .points2("fingers", &g.fingers)?
+        .floats("params", &g.params)?
+        .points2("normals", &g.normals)?
+        .set("kind", g.kind.as_str())?
+        .set("escape", g.escape)?
+        .float("concurrency", g.concurrency)?
+        .floats("basin", &[g.basin.0, g.basin.1])?
+        .float("depth", g.depth)?
+        .set("within_limits", g.within_limits)?
+        .set("branch", g.branch)?
+        .floats("theta_range", &[g.theta_range.0, g.theta_range.1])?
+        .set("holds_centroid", g.holds_centroid)?
+        .float("quality", g.quality)?
+        .done())
+}
+
+fn grasp_from(state: &Bound<'_, PyAny>) -> PyResult<Grasp2D> {
+    let d = In::new(state, "Grasp2D")?;
+    let [center] = d.vec2s::<1>("center")?;
+    let kind = match d.string("kind")?.as_str() {
+        "feasible" => GraspKind::Feasible,
+        "trap" => GraspKind::Trap,
+        other => {
+            return Err(d.err(
+                "kind",
+                &format!("must be 'feasible' or 'trap', got {other:?}"),
+            ))
+        }
+    };
+    let [b0, b1] = d.floats_n::<2>("basin")?;
+    let [t0, t1] = d.floats_n::<2>("theta_range")?;
+    Ok(Grasp2D {
+        center,
+        theta: d.float("theta")?,
+        delta: d.float("delta")?,
+        contacts: d.vec2s::<3>("contacts")?,
+        fingers: d.vec2s::<3>("fingers")?,
+        params: d.floats_n::<3>("params")?,
+        normals: d.vec2s::<3>("normals")?,
+        kind,
+        escape: d.bool("escape")?,
+        concurrency: d.float("concurrency")?,
+        basin: (b0, b1),
+        depth: d.float("depth")?,
+        within_limits: d.bool("within_limits")?,
+        branch: d.int("branch")?,
+        theta_range: (t0, t1),
+        holds_centroid: d.bool("holds_centroid")?,
+        quality: d.float("quality")?,
+    })
 }
 
 #[pymethods]
@@ -132,6 +191,88 @@ impl PyGrasp2D {
     fn quality(&self) -> f64 {
         self.inner.quality
     }
+    /// This Grasp2D as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds every attribute but the derived ``orientation_free``; ``kind`` as
+    /// ``'feasible'`` or ``'trap'``.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> grasp = gr.plan_2d(contour, gr.Gripper(3.0, 0.5)).best
+    /// >>> sorted(grasp.to_dict())
+    /// ['basin', 'branch', 'center', 'concurrency', 'contacts', 'delta', 'depth', 'escape', 'fingers', 'holds_centroid', 'kind', 'normals', 'params', 'quality', 'theta', 'theta_range', 'type', 'version', 'within_limits']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        grasp_dict(py, &self.inner)
+    }
+
+    /// A Grasp2D from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as its fields' kinds; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Grasp2D
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> grasp = gr.plan_2d(contour, gr.Gripper(3.0, 0.5)).best
+    /// >>> gr.Grasp2D.from_dict(json.loads(json.dumps(grasp.to_dict(), allow_nan=False))) == grasp
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Self {
+            inner: grasp_from(state)?,
+        })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Equal when their dicts are (NaN equal to NaN, as both are None there).
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let g = &self.inner;
+        state::hash_of(&[state::bits(g.delta), state::bits(g.theta), g.branch as u64])
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self) -> String {
         let g = &self.inner;
         let b = |v: bool| if v { "True" } else { "False" };
@@ -241,6 +382,128 @@ impl PyPlan2D {
     fn __len__(&self) -> usize {
         self.grasps.len()
     }
+    /// This Plan2D as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds every grasp (:meth:`Grasp2D.to_dict`), the landscape (``theta``, ``delta``,
+    /// ``branch`` lists), ``branches`` and ``delta_tolerance``.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> plan = gr.plan_2d(contour, gr.Gripper(3.0, 0.5))
+    /// >>> sorted(plan.to_dict())
+    /// ['branches', 'delta_tolerance', 'grasps', 'landscape', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let grasps = self
+            .grasps
+            .iter()
+            .map(|g| grasp_dict(py, &g.get().inner))
+            .collect::<PyResult<Vec<_>>>()?;
+        let l = &self.landscape;
+        let landscape = Out::new(py, "Landscape")?
+            .floats("theta", &l.theta)?
+            .floats("delta", &l.delta)?
+            .set("branch", l.branch.clone())?
+            .done();
+        Ok(Out::new(py, "Plan2D")?
+            .set("grasps", grasps)?
+            .set("landscape", landscape)?
+            .set("branches", self.branches)?
+            .float("delta_tolerance", self.delta_tolerance)?
+            .done())
+    }
+
+    /// A Plan2D from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as its grasps and a landscape of equal-length lists; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Plan2D
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> t = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
+    /// >>> plan = gr.plan_2d(contour, gr.Gripper(3.0, 0.5))
+    /// >>> gr.Plan2D.from_dict(json.loads(json.dumps(plan.to_dict(), allow_nan=False))) == plan
+    /// True
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Plan2D")?;
+        let grasps = d
+            .list("grasps")?
+            .iter()
+            .map(grasp_from)
+            .collect::<PyResult<Vec<_>>>()?;
+        let l = In::new(&d.get("landscape")?, "Landscape")?;
+        let landscape = Landscape {
+            theta: l.floats("theta")?,
+            delta: l.floats("delta")?,
+            branch: l.ints("branch")?,
+        };
+        if landscape.delta.len() != landscape.theta.len()
+            || landscape.branch.len() != landscape.theta.len()
+        {
+            return Err(l.err("theta", "delta and branch must be lists of one length"));
+        }
+        let plan = Plan2D {
+            grasps,
+            landscape,
+            branches: d.int("branches")?,
+            delta_tolerance: d.float("delta_tolerance")?,
+        };
+        Self::new(py, plan)
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Equal when their dicts are (NaN equal to NaN, as both are None there).
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[
+            self.grasps.len() as u64,
+            self.branches as u64,
+            state::bits(self.delta_tolerance),
+        ])
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self, py: Python<'_>) -> String {
         let best = match self.best(py) {
             Some(g) => format!("delta={:.6}", g.get().inner.delta),

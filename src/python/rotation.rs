@@ -3,17 +3,20 @@
 use super::convert::{check_finite, detach, floats, matrix, rows, scalar_or_vector};
 use super::errors::input_error;
 use super::grasp3d::PyContacts3D;
+use super::state::{self, In, Out};
 use crate::geometry::Vec3;
 use crate::grasp3d::matrices::{
     contact_matrix, contact_rows, direction_rows, equality_rows, grasp_matrix, normal_matrix,
 };
+use crate::grasp3d::rotation::solver_status_named;
 use crate::grasp3d::{
-    delta_gradient, Closing, RotationOptions, RotationSolver, RotationStep, SolverSettings,
-    TwistOrigin,
+    delta_gradient, Closing, RotationOptions, RotationSolver, RotationStatus, RotationStep,
+    SolverSettings, TwistOrigin,
 };
 use nalgebra::{Dim, Matrix, RawStorage};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use std::cell::RefCell;
 
 /// Row-major numpy copy of a nalgebra matrix.
@@ -419,6 +422,106 @@ impl PyRotationSettings {
         self.stationary_rate
     }
 
+    /// This RotationSettings as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds every setting (an infinite ``time_limit`` as ``'inf'``).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import graspar_rs as gr
+    /// >>> settings = gr.RotationSettings(max_iter=50)
+    /// >>> sorted(settings.to_dict())
+    /// ['equilibrate', 'iterative_refinement', 'max_iter', 'stationary_rate', 'time_limit', 'tol_feas', 'tol_gap_abs', 'tol_gap_rel', 'tol_infeas_abs', 'tol_infeas_rel', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.solver;
+        Ok(Out::new(py, "RotationSettings")?
+            .set("max_iter", s.max_iter)?
+            .float("time_limit", s.time_limit)?
+            .float("tol_feas", s.tol_feas)?
+            .float("tol_gap_abs", s.tol_gap_abs)?
+            .float("tol_gap_rel", s.tol_gap_rel)?
+            .float("tol_infeas_abs", s.tol_infeas_abs)?
+            .float("tol_infeas_rel", s.tol_infeas_rel)?
+            .set("equilibrate", s.equilibrate)?
+            .set("iterative_refinement", s.iterative_refinement)?
+            .float("stationary_rate", self.stationary_rate)?
+            .done())
+    }
+
+    /// A RotationSettings from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as the constructor; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// RotationSettings
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import graspar_rs as gr
+    /// >>> settings = gr.RotationSettings(max_iter=50)
+    /// >>> gr.RotationSettings.from_dict(json.loads(json.dumps(settings.to_dict(), allow_nan=False))) == settings
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "RotationSettings")?;
+        Self::new(
+            d.int("max_iter")?,
+            d.float("time_limit")?,
+            d.float("tol_feas")?,
+            d.float("tol_gap_abs")?,
+            d.float("tol_gap_rel")?,
+            d.float("tol_infeas_abs")?,
+            d.float("tol_infeas_rel")?,
+            d.bool("equilibrate")?,
+            d.bool("iterative_refinement")?,
+            d.float("stationary_rate")?,
+        )
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[
+            self.solver.max_iter as u64,
+            state::bits(self.solver.tol_feas),
+            state::bits(self.stationary_rate),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| {
+            o.get().solver == self.solver && o.get().stationary_rate == self.stationary_rate
+        })
+    }
+
     fn __repr__(&self) -> String {
         let s = &self.solver;
         format!(
@@ -525,6 +628,132 @@ impl PyRotationStep {
     #[getter]
     fn normal_speeds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         floats(py, self.inner.normal_speeds.to_vec())
+    }
+
+    /// This RotationStep as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds every attribute (NaN entries of a failed step as None).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> step = gr.rotation_step(gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view))
+    /// >>> sorted(step.to_dict())
+    /// ['axis', 'iterations', 'normal_speeds', 'origin', 'rate', 'solver_status', 'speeds', 'status', 'twist', 'type', 'version', 'weight_length']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.inner;
+        let out = Out::new(py, "RotationStep")?
+            .float("rate", s.rate)?
+            .floats("twist", &s.twist)?;
+        let out = match &s.axis {
+            Some(a) => out.floats("axis", a)?,
+            None => out.set("axis", py.None())?,
+        };
+        Ok(out
+            .set("status", s.status.as_str())?
+            .set("solver_status", s.solver_status)?
+            .set("iterations", s.iterations)?
+            .float("weight_length", s.weight_length)?
+            .floats("origin", &s.origin)?
+            .floats("speeds", &s.speeds)?
+            .floats("normal_speeds", &s.normal_speeds)?
+            .done())
+    }
+
+    /// A RotationStep from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as its fields' kinds, ``status`` and ``solver_status`` among the named ones; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// RotationStep
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
+    /// >>> step = gr.rotation_step(gr.contacts_3d(gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best, view))
+    /// >>> gr.RotationStep.from_dict(json.loads(json.dumps(step.to_dict(), allow_nan=False))) == step
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "RotationStep")?;
+        let status = d.string("status")?;
+        let status = RotationStatus::named(&status).ok_or_else(|| {
+            d.err(
+                "status",
+                &format!(
+                    "must be 'optimal', 'stationary', 'infeasible' or 'numerical', got {status:?}"
+                ),
+            )
+        })?;
+        let solver = d.string("solver_status")?;
+        let solver_status = solver_status_named(&solver).ok_or_else(|| {
+            d.err(
+                "solver_status",
+                &format!("is not a clarabel status: {solver:?}"),
+            )
+        })?;
+        let axis = match d.optional("axis")? {
+            Some(_) => Some(d.floats_n::<3>("axis")?),
+            None => None,
+        };
+        Ok(Self {
+            inner: RotationStep {
+                rate: d.float("rate")?,
+                twist: d.floats_n::<6>("twist")?,
+                axis,
+                status,
+                solver_status,
+                iterations: d.int("iterations")?,
+                weight_length: d.float("weight_length")?,
+                origin: d.floats_n::<3>("origin")?,
+                speeds: d.floats_n::<3>("speeds")?,
+                normal_speeds: d.floats_n::<3>("normal_speeds")?,
+            },
+        })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Equal when their dicts are (NaN equal to NaN, as both are None there).
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[state::bits(self.inner.rate), self.inner.iterations as u64])
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
     }
 
     fn __repr__(&self) -> String {

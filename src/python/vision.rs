@@ -6,6 +6,7 @@ use super::contour::{PyContour, PyGripper};
 use super::convert::{as_array, detach, rows, vec2_array};
 use super::errors::input_error;
 use super::plan::{BatchArgs, PyPlan2D};
+use super::state::{self, In, Out};
 use crate::contour::Contour;
 use crate::error::Result as CoreResult;
 use crate::geometry::Vec2;
@@ -1269,6 +1270,100 @@ impl PyCameraModel {
             .collect::<crate::error::Result<Vec<Vec2>>>()?;
         Ok(vec2_array(py, &uv))
     }
+    /// This CameraModel as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds ``fx``, ``fy``, ``cx`` and ``cy``.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import graspar_rs as gr
+    /// >>> camera = gr.CameraModel(600.0, 600.0, 320.0, 240.0)
+    /// >>> sorted(camera.to_dict())
+    /// ['cx', 'cy', 'fx', 'fy', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let (fx, fy) = self.inner.focal();
+        let (cx, cy) = self.inner.principal_point();
+        Ok(Out::new(py, "CameraModel")?
+            .float("fx", fx)?
+            .float("fy", fy)?
+            .float("cx", cx)?
+            .float("cy", cy)?
+            .done())
+    }
+
+    /// A CameraModel from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as the constructor; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// CameraModel
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import graspar_rs as gr
+    /// >>> camera = gr.CameraModel(600.0, 600.0, 320.0, 240.0)
+    /// >>> gr.CameraModel.from_dict(json.loads(json.dumps(camera.to_dict(), allow_nan=False))) == camera
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "CameraModel")?;
+        let inner = CameraModel::new(
+            d.float("fx")?,
+            d.float("fy")?,
+            d.float("cx")?,
+            d.float("cy")?,
+        )
+        .map_err(|e| d.core_err(e))?;
+        Ok(Self { inner })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let (fx, fy) = self.inner.focal();
+        let (cx, cy) = self.inner.principal_point();
+        state::hash_of(&[
+            state::bits(fx),
+            state::bits(fy),
+            state::bits(cx),
+            state::bits(cy),
+        ])
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+
     fn __repr__(&self) -> String {
         let (fx, fy) = self.inner.focal();
         let (cx, cy) = self.inner.principal_point();

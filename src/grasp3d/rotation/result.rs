@@ -75,6 +75,43 @@ pub(super) fn solver_status_name(s: SolverStatus) -> &'static str {
     }
 }
 
+/// The name [`solver_status_name`] gives, as the static string itself (None for a name that
+/// is not one of clarabel's statuses): for restoring a saved step.
+pub(crate) fn solver_status_named(name: &str) -> Option<&'static str> {
+    use SolverStatus::*;
+    [
+        Unsolved,
+        Solved,
+        PrimalInfeasible,
+        DualInfeasible,
+        AlmostSolved,
+        AlmostPrimalInfeasible,
+        AlmostDualInfeasible,
+        MaxIterations,
+        MaxTime,
+        NumericalError,
+        InsufficientProgress,
+        CallbackTerminated,
+    ]
+    .into_iter()
+    .map(solver_status_name)
+    .find(|n| *n == name)
+}
+
+impl RotationStatus {
+    /// The status named by [`RotationStatus::as_str`].
+    pub(crate) fn named(name: &str) -> Option<Self> {
+        [
+            Self::Optimal,
+            Self::Stationary,
+            Self::Infeasible,
+            Self::Numerical,
+        ]
+        .into_iter()
+        .find(|s| s.as_str() == name)
+    }
+}
+
 /// The answer of the rotation programme.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
