@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -32,16 +32,57 @@ REASONS: Dict[str, Tuple[bool, str]] = {
 }
 
 
-def _num(x: float) -> Optional[float]:
-    return float(x) if math.isfinite(x) else None
+#: the layout version of the loop records' ``to_dict`` (as the compiled classes')
+VERSION = 1
 
 
-@dataclass
+def _num(x: float) -> Union[float, str, None]:
+    """A float as a JSON-ready value: itself when finite, None for NaN, "inf" or "-inf"."""
+    x = float(x)
+    if math.isfinite(x):
+        return x
+    return None if math.isnan(x) else ("inf" if x > 0 else "-inf")
+
+
+def _real(v: Any) -> float:
+    """The float :func:`_num` wrote."""
+    return float("nan") if v is None else float(v)
+
+
+def _array(v: Any) -> Optional[np.ndarray]:
+    return None if v is None else np.array(v, dtype=float)
+
+
+def _list(a: Optional[np.ndarray]) -> Optional[list]:
+    return None if a is None else np.asarray(a, dtype=float).tolist()
+
+
+def _check(d: Any, kind: str) -> Dict[str, Any]:
+    """``d`` as a dict of ``kind``'s layout, or a ValueError naming what is wrong."""
+    if not isinstance(d, dict):
+        raise ValueError(f"{kind}.from_dict: expected a dict (from {kind}.to_dict), got {type(d).__name__}")
+    if d.get("type") != kind:
+        raise ValueError(f"{kind}.from_dict: \"type\" is {d.get('type')!r}, not {kind!r}")
+    if d.get("version") != VERSION:
+        raise ValueError(f"{kind}.from_dict: \"version\" {d.get('version')!r} is not a layout this version reads ({VERSION})")
+    return d
+
+
+def _same(a: Any, b: Any) -> bool:
+    """Records are equal when their dicts are (arrays compared exactly, NaN equal to NaN)."""
+    return type(a) is type(b) and a.to_dict() == b.to_dict()
+
+
+@dataclass(eq=False)
 class View:
     """One view of a run: what was seen, the bowl tracked in it and the exact slope there.
 
     Made by :class:`ViewpointLoop`; each field is described where it is declared. Angles are
     radians, lengths the source's plane units; rotations take object to gripper frame.
+
+    Views compare equal when their :meth:`to_dict` are. :meth:`to_dict`, :meth:`from_dict`
+    and pickling keep every field but :attr:`observation` (the source's live output, whose
+    depth function may be any callable); a restored view has ``observation=None``.
 
     Examples
     --------
@@ -106,8 +147,12 @@ class View:
         -------
         dict
             Index, role, bowl, rotation and camera position, δ, feasibility, the programme's
-            rate, status and axes, the move (``step_deg`` in degrees), the exact gradient, and
-            the tracked grasp and every bowl bottom of the view (NaN and infinity as None).
+            rate, status and axes, the move (``step_deg`` in degrees, ``step`` in radians),
+            the exact gradient, a summary of the tracked grasp (``grasp``) and the number of
+            bowls; and for :meth:`from_dict` the pose, the contour, the plan, the tracked
+            grasp's position in it, the contacts and the centroid, with ``type`` and
+            ``version`` (of the layout). Floats that are not finite are None (NaN),
+            ``"inf"`` or ``"-inf"``.
 
         Examples
         --------
@@ -144,10 +189,106 @@ class View:
                 "contacts": np.asarray(g.contacts).tolist(),
             },
             "bowls": len(self.plan.grasps),
+            "type": "View",
+            "version": VERSION,
+            "pose": _list(self.pose),
+            "step": self.step,
+            "contour": self.contour.to_dict(),
+            "plan": self.plan.to_dict(),
+            "grasp_index": self._grasp_index(),
+            "grasp_state": None if g is None or self._grasp_index() is not None else g.to_dict(),
+            "contacts": None if self.contacts is None else self.contacts.to_dict(),
+            "centroid": _list(self.centroid),
         }
 
+    def _grasp_index(self) -> Optional[int]:
+        """Where the tracked grasp is in ``plan.grasps`` (None when it is not there)."""
+        if self.grasp is None:
+            return None
+        grasps = self.plan.grasps
+        for k, other in enumerate(grasps):
+            if other is self.grasp:
+                return k
+        for k, other in enumerate(grasps):
+            if other == self.grasp:
+                return k
+        return None
 
-@dataclass(frozen=True)
+    @classmethod
+    def from_dict(cls, state: Dict[str, Any]) -> "View":
+        """The view :meth:`to_dict` saved (also after a JSON round trip), without its observation.
+
+        Parameters
+        ----------
+        state : dict
+            What :meth:`to_dict` returned.
+
+        Returns
+        -------
+        View
+            Equal to the saved view; its grasp is one of its plan's grasps, as it was.
+
+        Raises
+        ------
+        ValueError
+            Not a view's dict of a known version, or a key missing
+            (:class:`~graspar_rs.InvalidInputError` from the compiled parts it holds).
+
+        Examples
+        --------
+        >>> import json, numpy as np, graspar_rs as gr
+        >>> from graspar_rs.viewpoint import MeshViewSource, View, ViewpointLoop, rotation_about
+        >>> loop = ViewpointLoop(MeshViewSource(gr.shapes.ellipsoid(3.0, 2.0, 1.5)), gr.Gripper(4.0, 0.5))
+        >>> view = loop.run(rotation_about([1.0, 1.0, 0.0], 0.4)).views[0]
+        >>> View.from_dict(json.loads(json.dumps(view.to_dict()))) == view
+        True
+        """
+        d = _check(state, "View")
+        try:
+            plan = Plan2D.from_dict(d["plan"])
+            k = d["grasp_index"]
+            if k is not None:
+                grasp: Optional[Grasp2D] = plan.grasps[int(k)]
+            elif d["grasp_state"] is not None:
+                grasp = Grasp2D.from_dict(d["grasp_state"])
+            else:
+                grasp = None
+            return cls(
+                index=int(d["index"]),
+                rotation=_array(d["rotation"]),
+                pose=np.array(d["pose"], dtype=float),
+                contour=Contour.from_dict(d["contour"]),
+                plan=plan,
+                grasp=grasp,
+                delta=_real(d["delta"]),
+                role=str(d["role"]),
+                bowl=int(d["bowl"]),
+                rate=_real(d["rate"]),
+                axis=_array(d["axis"]),
+                move_axis=_array(d["move_axis"]),
+                step=float(d["step"]),
+                status=str(d["status"]),
+                gradient=_array(d["gradient"]),
+                switched=bool(d["switched"]),
+                contacts=None if d["contacts"] is None else Contacts3D.from_dict(d["contacts"]),
+                centroid=np.array(d["centroid"], dtype=float),
+            )
+        except KeyError as e:
+            raise ValueError(f"View.from_dict: {e.args[0]!r} is missing") from None
+        except IndexError:
+            raise ValueError(f"View.from_dict: \"grasp_index\" {d['grasp_index']!r} is not one of the plan's grasps") from None
+
+    def __eq__(self, other: object) -> bool:
+        # the index first: views of one run differ there, and the dicts are large
+        return isinstance(other, View) and self.index == other.index and _same(self, other)
+
+    def __getstate__(self) -> Dict[str, Any]:
+        state = dict(self.__dict__)
+        state["observation"] = None
+        return state
+
+
+@dataclass(frozen=True, eq=False)
 class FailedView:
     """A camera position whose view could not be observed or planned, after retries.
 
@@ -157,8 +298,8 @@ class FailedView:
     --------
     >>> import numpy as np
     >>> from graspar_rs.viewpoint import FailedView
-    >>> FailedView(3, np.eye(3), "step", "ImageError: no object", 2).to_dict()
-    {'position': 3, 'role': 'step', 'error': 'ImageError: no object', 'attempts': 2}
+    >>> FailedView(3, np.eye(3), "step", "ImageError: no object", 2).to_dict()["error"]
+    'ImageError: no object'
     """
 
     #: how many views (failed ones included) came before it
@@ -176,7 +317,8 @@ class FailedView:
         Returns
         -------
         dict
-            ``position``, ``role``, ``error`` and ``attempts``.
+            ``position``, ``role``, ``error``, ``attempts`` and the ``pose``, with ``type``
+            and ``version`` (of the layout).
 
         Examples
         --------
@@ -185,10 +327,54 @@ class FailedView:
         >>> FailedView(0, np.eye(3), "start", "OSError: camera", 1).to_dict()["error"]
         'OSError: camera'
         """
-        return {"position": self.position, "role": self.role, "error": self.error, "attempts": self.attempts}
+        return {
+            "position": self.position,
+            "role": self.role,
+            "error": self.error,
+            "attempts": self.attempts,
+            "type": "FailedView",
+            "version": VERSION,
+            "pose": _list(self.pose),
+        }
+
+    @classmethod
+    def from_dict(cls, state: Dict[str, Any]) -> "FailedView":
+        """The failure :meth:`to_dict` saved.
+
+        Parameters
+        ----------
+        state : dict
+            What :meth:`to_dict` returned.
+
+        Returns
+        -------
+        FailedView
+            Equal to the saved one.
+
+        Raises
+        ------
+        ValueError
+            Not a failure's dict of a known version, or a key missing.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from graspar_rs.viewpoint import FailedView
+        >>> f = FailedView(3, np.eye(3), "step", "ImageError: no object", 2)
+        >>> FailedView.from_dict(f.to_dict()) == f
+        True
+        """
+        d = _check(state, "FailedView")
+        try:
+            return cls(int(d["position"]), np.array(d["pose"], dtype=float), str(d["role"]), str(d["error"]), int(d["attempts"]))
+        except KeyError as e:
+            raise ValueError(f"FailedView.from_dict: {e.args[0]!r} is missing") from None
+
+    def __eq__(self, other: object) -> bool:
+        return _same(self, other)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Certificate:
     """The check behind a ``"bottom"``.
 
@@ -243,7 +429,9 @@ class Certificate:
         -------
         dict
             The fields, with the radius and minimiser angle in degrees (``radius_deg``,
-            ``minimiser_deg``) and infinite bounds as None.
+            ``minimiser_deg``; ``radius`` and ``minimiser_angle`` in radians too), floats
+            that are not finite as None (NaN), ``"inf"`` or ``"-inf"``, and ``type`` and
+            ``version`` (of the layout).
 
         Examples
         --------
@@ -256,21 +444,77 @@ class Certificate:
             "passed": self.passed,
             "method": self.method,
             "radius_deg": math.degrees(self.radius),
-            "tolerance": self.tolerance,
-            "delta": self.delta,
+            "tolerance": _num(self.tolerance),
+            "delta": _num(self.delta),
             "bound": _num(self.bound),
             "margin": _num(self.margin),
             "minimiser_deg": math.degrees(self.minimiser_angle),
             "views": list(self.views),
             "detail": self.detail,
+            "type": "Certificate",
+            "version": VERSION,
+            "radius": self.radius,
+            "minimiser_angle": self.minimiser_angle,
         }
 
+    @classmethod
+    def from_dict(cls, state: Dict[str, Any]) -> "Certificate":
+        """The certificate :meth:`to_dict` saved.
 
-@dataclass
+        Parameters
+        ----------
+        state : dict
+            What :meth:`to_dict` returned.
+
+        Returns
+        -------
+        Certificate
+            Equal to the saved one.
+
+        Raises
+        ------
+        ValueError
+            Not a certificate's dict of a known version, or a key missing.
+
+        Examples
+        --------
+        >>> from graspar_rs.viewpoint import Certificate
+        >>> c = Certificate(True, "quadratic", 0.1, 5e-3, 1.0, 0.999, 0.0, 0.05, (4, 2, 3))
+        >>> Certificate.from_dict(c.to_dict()) == c
+        True
+        """
+        d = _check(state, "Certificate")
+        try:
+            return cls(
+                passed=bool(d["passed"]),
+                method=str(d["method"]),
+                radius=float(d["radius"]),
+                tolerance=_real(d["tolerance"]),
+                delta=_real(d["delta"]),
+                bound=_real(d["bound"]),
+                margin=_real(d["margin"]),
+                minimiser_angle=float(d["minimiser_angle"]),
+                views=tuple(int(v) for v in d["views"]),
+                detail=str(d["detail"]),
+            )
+        except KeyError as e:
+            raise ValueError(f"Certificate.from_dict: {e.args[0]!r} is missing") from None
+
+    def __eq__(self, other: object) -> bool:
+        return _same(self, other)
+
+    def __hash__(self) -> int:
+        return hash((self.passed, self.method, self.views))
+
+
+@dataclass(eq=False)
 class LoopResult:
     """What a :meth:`ViewpointLoop.run` did: every view, the stop reason and the answer.
 
     ``reason`` is a key of :data:`REASONS`; each field is described where it is declared.
+    Results compare equal when their :meth:`to_dict` are; :meth:`to_dict`,
+    :meth:`from_dict` and pickling keep everything but the views' observations (see
+    :class:`View`), so results cross process boundaries (``multiprocessing``).
 
     Examples
     --------
@@ -337,7 +581,9 @@ class LoopResult:
         dict
             Strategy, reason, ``converged``, ``certified``, moves, ``camera_at_answer``, the last
             error, the answer's view index and δ (``best_view``, ``best_delta``), the certificate,
-            the failures and every view (:meth:`View.to_dict`).
+            the failures and every view (:meth:`View.to_dict`), the answer's position among
+            the views, and ``type`` and ``version`` (of the layout): all :meth:`from_dict`
+            needs.
 
         Examples
         --------
@@ -363,4 +609,73 @@ class LoopResult:
             "certificate": None if self.certificate is None else self.certificate.to_dict(),
             "failures": [f.to_dict() for f in self.failures],
             "views": [v.to_dict() for v in self.views],
+            "type": "LoopResult",
+            "version": VERSION,
+            "answer_position": self._answer_position(),
         }
+
+    def _answer_position(self) -> Optional[int]:
+        if self.answer is None:
+            return None
+        for k, v in enumerate(self.views):
+            if v is self.answer:
+                return k
+        for k, v in enumerate(self.views):
+            if v == self.answer:
+                return k
+        return None
+
+    @classmethod
+    def from_dict(cls, state: Dict[str, Any]) -> "LoopResult":
+        """The run :meth:`to_dict` saved (also after a JSON round trip).
+
+        Parameters
+        ----------
+        state : dict
+            What :meth:`to_dict` returned.
+
+        Returns
+        -------
+        LoopResult
+            Equal to the saved run; its answer is one of its views, as it was. The views
+            have no observation.
+
+        Raises
+        ------
+        ValueError
+            Not a run's dict of a known version, a key missing, or an answer that is not one
+            of the views (:class:`~graspar_rs.InvalidInputError` from the compiled parts).
+
+        Examples
+        --------
+        >>> import json, numpy as np, graspar_rs as gr
+        >>> from graspar_rs.viewpoint import LoopResult, MeshViewSource, ViewpointLoop, rotation_about
+        >>> loop = ViewpointLoop(MeshViewSource(gr.shapes.ellipsoid(3.0, 2.0, 1.5)), gr.Gripper(4.0, 0.5))
+        >>> result = loop.run(rotation_about([1.0, 1.0, 0.0], 0.4))
+        >>> back = LoopResult.from_dict(json.loads(json.dumps(result.to_dict())))
+        >>> back == result, back.answer is back.views[result.views.index(result.answer)]
+        (True, True)
+        """
+        d = _check(state, "LoopResult")
+        try:
+            views = [View.from_dict(v) for v in d["views"]]
+            k = d["answer_position"]
+            if k is None and d["best_view"] is not None:
+                raise ValueError("LoopResult.from_dict: the answer is not one of the saved views")
+            if k is not None and not 0 <= int(k) < len(views):
+                raise ValueError(f"LoopResult.from_dict: \"answer_position\" {k!r} is not one of the {len(views)} views")
+            return cls(
+                views=views,
+                reason=str(d["reason"]),
+                strategy=str(d["strategy"]),
+                moves=int(d["moves"]),
+                answer=None if k is None else views[int(k)],
+                certificate=None if d["certificate"] is None else Certificate.from_dict(d["certificate"]),
+                failures=[FailedView.from_dict(f) for f in d["failures"]],
+                camera_at_answer=bool(d["camera_at_answer"]),
+            )
+        except KeyError as e:
+            raise ValueError(f"LoopResult.from_dict: {e.args[0]!r} is missing") from None
+
+    def __eq__(self, other: object) -> bool:
+        return _same(self, other)
