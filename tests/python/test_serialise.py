@@ -349,3 +349,29 @@ def test_equal_objects_hash_alike_and_work_as_keys():
     assert gr.Gripper(3.0, 0.5) != "Gripper"
     assert gr.CameraModel(1.0, 1.0, 0.0, 0.0) == gr.CameraModel(1.0, 1.0, -0.0, 0.0)
     assert hash(gr.CameraModel(1.0, 1.0, 0.0, 0.0)) == hash(gr.CameraModel(1.0, 1.0, -0.0, 0.0))
+
+
+def test_saved_plans_follow_the_versioned_schema():
+    jsonschema = pytest.importorskip("jsonschema")
+    from pathlib import Path
+
+    schema = json.loads((Path(__file__).resolve().parents[2] / "docs" / "schema" / "saved-v1.json").read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    gripper = gr.Gripper(45.0, 2.0, 0.5)
+    validator.validate(json.loads(json.dumps(gripper.to_dict())))
+    for seed in range(12):
+        contour = gr.Contour.from_mask(camera_mask(seed), pixel_size=0.5)
+        plan = gr.plan_2d(contour, gripper)
+        for obj in (contour, plan, *plan.grasps):
+            validator.validate(json.loads(json.dumps(obj.to_dict(), allow_nan=False)))
+    validator.validate(json.loads(json.dumps(gr.algorithm1(contour, gripper).to_dict(), allow_nan=False)))
+    # and rejects what it should: a missing field, a θ past 2π/3, an unknown kind, an extra key
+    good = json.loads(json.dumps(plan.to_dict()))
+    bad = [json.loads(json.dumps(good)) for _ in range(4)]
+    del bad[0]["grasps"][0]["delta"]
+    bad[1]["grasps"][0]["theta"] = 2.1
+    bad[2]["grasps"][0]["kind"] = "maybe"
+    bad[3]["extra"] = 1
+    for b in bad:
+        assert not validator.is_valid(b)
