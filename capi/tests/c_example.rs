@@ -3,22 +3,28 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// `target/debug`, after building `libgraspar.a` there: cargo builds only the rlib for an
+/// `target/<profile>`, after building `libgraspar.a` there: cargo builds only the rlib for an
 /// integration test, so the test asks for the C library itself (a no-op when it is current).
 fn lib_dir() -> PathBuf {
     static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     BUILT
         .get_or_init(|| {
+            // the test executable is target/<profile>/deps/<name>: build the library for
+            // the same profile (`cargo test --release` links the release library)
+            let exe = std::env::current_exe().unwrap();
+            let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            let status = Command::new(cargo)
-                .args(["build", "--quiet", "-p", "graspar_capi", "--lib"])
+            let mut build = Command::new(cargo);
+            build.args(["build", "--quiet", "-p", "graspar_capi", "--lib"]);
+            if dir.file_name().is_some_and(|n| n == "release") {
+                build.arg("--release");
+            }
+            let status = build
                 .current_dir(env!("CARGO_MANIFEST_DIR"))
                 .status()
                 .expect("cargo runs");
             assert!(status.success(), "cargo build -p graspar_capi failed");
-            // the test executable is target/debug/deps/<name>
-            let exe = std::env::current_exe().unwrap();
-            exe.parent().unwrap().parent().unwrap().to_path_buf()
+            dir
         })
         .clone()
 }
