@@ -124,6 +124,15 @@ pub enum Error {
     /// The mesh seen along the view direction covers no area (every triangle is edge-on).
     #[error("the mesh's projection along the view direction has zero area")]
     ZeroProjectedArea,
+    /// An error that a saved object carried (the failed fit of an image object), restored
+    /// with its category and message.
+    #[error("{message}")]
+    Saved {
+        /// The category of the original error.
+        category: ErrorCategory,
+        /// The original error's message.
+        message: String,
+    },
 }
 
 /// Coarse grouping of [`Error`] variants, used to map errors onto exception classes.
@@ -145,6 +154,32 @@ pub enum ErrorCategory {
     Computation,
 }
 
+impl ErrorCategory {
+    /// Every category, in declaration order.
+    pub const ALL: [ErrorCategory; 7] = [
+        ErrorCategory::Input,
+        ErrorCategory::Contour,
+        ErrorCategory::Mesh,
+        ErrorCategory::Image,
+        ErrorCategory::Contacts,
+        ErrorCategory::File,
+        ErrorCategory::Computation,
+    ];
+
+    /// `"input"`, `"contour"`, `"mesh"`, `"image"`, `"contacts"`, `"file"` or `"computation"`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            ErrorCategory::Input => "input",
+            ErrorCategory::Contour => "contour",
+            ErrorCategory::Mesh => "mesh",
+            ErrorCategory::Image => "image",
+            ErrorCategory::Contacts => "contacts",
+            ErrorCategory::File => "file",
+            ErrorCategory::Computation => "computation",
+        }
+    }
+}
+
 impl Error {
     /// The category of this error (what the caller should fix, or that the fault is ours).
     pub fn category(&self) -> ErrorCategory {
@@ -162,6 +197,7 @@ impl Error {
             Error::File { .. } => ErrorCategory::File,
             Error::IterationLimit { .. } | Error::Numerical { .. } => ErrorCategory::Computation,
             Error::FaceIndex { .. } | Error::ZeroProjectedArea => ErrorCategory::Mesh,
+            Error::Saved { category, .. } => *category,
         }
     }
 

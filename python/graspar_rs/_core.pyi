@@ -1531,6 +1531,67 @@ class ImageObject:
     @property
     def boundary(self) -> _FloatArray:
         """The sub-pixel boundary before the fit, shape (N, 2), plane coordinates."""
+    def to_dict(self) -> Dict[str, object]:
+        """This ImageObject as plain values, ready for ``json.dumps``.
+
+        The dict holds the pixel and plane areas, ``split``, ``label``, ``bbox``,
+        ``touches_border``, the boundary, and the contour (:meth:`Contour.to_dict`) or the fit's
+        error (its category and message).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((40, 60), bool)
+        >>> mask[10:30, 15:45] = True
+        >>> obj = gr.objects_from_mask(mask)[0]
+        >>> sorted(obj.to_dict())
+        ['area', 'bbox', 'boundary', 'contour', 'error', 'label', 'pixel_area', 'split', 'touches_border', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> ImageObject:
+        """An ImageObject from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as its fields' kinds, with exactly one of a contour and an error; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        ImageObject
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((40, 60), bool)
+        >>> mask[10:30, 15:45] = True
+        >>> obj = gr.objects_from_mask(mask)[0]
+        >>> gr.ImageObject.from_dict(json.loads(json.dumps(obj.to_dict(), allow_nan=False))) == obj
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Rejected:
@@ -1570,6 +1631,66 @@ class Rejected:
     @property
     def label(self) -> Optional[int]:
         """The label it came from (label images only), or None."""
+    def to_dict(self) -> Dict[str, object]:
+        """This Rejected as plain values, ready for ``json.dumps``.
+
+        The dict holds the reason, the pixel and plane areas, ``bbox``, ``label`` and the reason's
+        own numbers (``min_area``; ``border_fraction`` and ``image_fraction``; ``piece_of``).
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((40, 60), bool)
+        >>> mask[0:10, 20:30] = True
+        >>> rejected = gr.objects_from_mask(mask).rejected[0]
+        >>> sorted(rejected.to_dict())
+        ['area', 'bbox', 'label', 'pixel_area', 'reason', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Rejected:
+        """A Rejected from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as a known reason with its numbers; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Rejected
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((40, 60), bool)
+        >>> mask[0:10, 20:30] = True
+        >>> rejected = gr.objects_from_mask(mask).rejected[0]
+        >>> gr.Rejected.from_dict(json.loads(json.dumps(rejected.to_dict(), allow_nan=False))) == rejected
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class FramePlan:
@@ -1603,6 +1724,66 @@ class FramePlan:
     def errors(self) -> List[Optional[str]]:
         """Why each object could not be planned, or None."""
     def __len__(self) -> int: ...
+    def to_dict(self) -> Dict[str, object]:
+        """This FramePlan as plain values, ready for ``json.dumps``.
+
+        The dict holds the objects, the rejected regions, the plan of each object
+        (:meth:`Plan2D.to_dict`, None where it failed) and the errors.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((60, 60), bool)
+        >>> mask[15:45, 10:50] = True
+        >>> result = gr.objects_from_mask(mask).plan(gr.Gripper(40.0, 2.0, 1.0))
+        >>> sorted(result.to_dict())
+        ['errors', 'objects', 'plans', 'rejected', 'type', 'version']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> FramePlan:
+        """A FramePlan from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as one plan or one error per object; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        FramePlan
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> mask = np.zeros((60, 60), bool)
+        >>> mask[15:45, 10:50] = True
+        >>> result = gr.objects_from_mask(mask).plan(gr.Gripper(40.0, 2.0, 1.0))
+        >>> gr.FramePlan.from_dict(json.loads(json.dumps(result.to_dict(), allow_nan=False))) == result
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 @final
 class Frame:
@@ -1667,6 +1848,67 @@ class Frame:
         """
     def __len__(self) -> int: ...
     def __getitem__(self, key: int, /) -> ImageObject: ...
+    def to_dict(self) -> Dict[str, object]:
+        """This Frame as plain values, ready for ``json.dumps``.
+
+        The dict holds every object (:meth:`ImageObject.to_dict`), every rejected region
+        (:meth:`Rejected.to_dict`), the grey levels of the segmentation (None for masks and labels)
+        and the image's height and width.
+
+        Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+        arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+        so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+        (also after a JSON round trip); pickling goes through it.
+
+        Returns
+        -------
+        dict
+            JSON-ready values.
+
+        Examples
+        --------
+        >>> import numpy as np, graspar_rs as gr
+        >>> image = np.full((40, 60), 30, np.uint8)
+        >>> image[5:15, 5:15] = 200
+        >>> frame = gr.objects_from_image(image)
+        >>> sorted(frame.to_dict())
+        ['height', 'levels', 'objects', 'rejected', 'type', 'version', 'width']
+        """
+    @staticmethod
+    def from_dict(state: Dict[str, object]) -> Frame:
+        """A Frame from what :meth:`to_dict` returned (or its JSON read back).
+
+        Validated as its objects and regions; the result equals the saved object.
+
+        Parameters
+        ----------
+        state : dict
+            A dict of :meth:`to_dict`'s layout.
+
+        Returns
+        -------
+        Frame
+            The restored object.
+
+        Raises
+        ------
+        InvalidInputError
+            Not a dict of this type and a known version, a missing key or a value of the wrong
+            kind (the message names the key).
+
+        Examples
+        --------
+        >>> import json
+        >>> import numpy as np, graspar_rs as gr
+        >>> image = np.full((40, 60), 30, np.uint8)
+        >>> image[5:15, 5:15] = 200
+        >>> frame = gr.objects_from_image(image)
+        >>> gr.Frame.from_dict(json.loads(json.dumps(frame.to_dict(), allow_nan=False))) == frame
+        True
+        """
+    def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def objects_from_labels(
     labels: _ArrayLike,

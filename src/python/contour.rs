@@ -562,7 +562,7 @@ impl PyContour {
     /// >>> contour = gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)])
     /// >>> sorted(contour.to_dict())
     /// ['control_points', 'fit_rms', 'smoothing', 'type', 'version']
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let c = &self.inner;
         Ok(Out::new(py, "Contour")?
             .points2("control_points", c.control_points())?
@@ -602,7 +602,7 @@ impl PyContour {
     /// >>> gr.Contour.from_dict(json.loads(json.dumps(contour.to_dict(), allow_nan=False))) == contour
     /// True
     #[staticmethod]
-    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+    pub(crate) fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
         let d = In::new(state, "Contour")?;
         let ctrl = d.rows::<2>("control_points")?;
         let inner = Contour::from_parts(&ctrl, d.float("fit_rms")?, d.float("smoothing")?)

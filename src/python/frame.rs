@@ -5,11 +5,12 @@ use super::contour::PyGripper;
 use super::convert::detach;
 use super::errors::input_error;
 use super::plan::PyPlan2D;
-use super::vision::PyImageObject;
+use super::state::{self, In, Out};
+use super::vision::{image_object_dict, image_object_from, PyImageObject};
 use crate::grasp2d::PlanOptions;
-use crate::vision::{Frame, Rejected};
+use crate::vision::{Frame, GreyLevels, Rejected, Rejection};
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyDict, PyList};
 
 /// A region of an image that is not an object, and why.
 ///
@@ -30,6 +31,63 @@ use pyo3::types::PyList;
 #[pyclass(frozen, name = "Rejected", module = "graspar_rs")]
 pub struct PyRejected {
     inner: Rejected,
+}
+
+fn rejected_dict<'py>(py: Python<'py>, r: &Rejected) -> PyResult<Bound<'py, PyDict>> {
+    let out = Out::new(py, "Rejected")?
+        .set("reason", r.reason.kind())?
+        .set("pixel_area", r.pixel_area)?
+        .float("area", r.area)?
+        .set("bbox", r.bbox.to_vec())?
+        .set("label", r.label)?;
+    Ok(match &r.reason {
+        Rejection::TooSmall { min_area } => out.set("min_area", *min_area)?,
+        Rejection::TouchesBorder => out,
+        Rejection::MergedWithBackground {
+            border_fraction,
+            image_fraction,
+        } => out
+            .float("border_fraction", *border_fraction)?
+            .float("image_fraction", *image_fraction)?,
+        Rejection::DetachedPiece { label } => out.set("piece_of", *label)?,
+    }
+    .done())
+}
+
+fn rejected_from(state: &Bound<'_, PyAny>) -> PyResult<Rejected> {
+    let d = In::new(state, "Rejected")?;
+    let reason = match d.string("reason")?.as_str() {
+        "too_small" => Rejection::TooSmall {
+            min_area: d.int("min_area")?,
+        },
+        "touches_border" => Rejection::TouchesBorder,
+        "merged_with_background" => Rejection::MergedWithBackground {
+            border_fraction: d.float("border_fraction")?,
+            image_fraction: d.float("image_fraction")?,
+        },
+        "detached_piece" => Rejection::DetachedPiece {
+            label: d.int("piece_of")?,
+        },
+        other => {
+            return Err(d.err(
+                "reason",
+                &format!("must be 'too_small', 'touches_border', 'merged_with_background' or 'detached_piece', got {other:?}"),
+            ))
+        }
+    };
+    let bbox = d.ints::<usize>("bbox")?;
+    let label = match d.optional("label")? {
+        None => None,
+        Some(_) => Some(d.int::<i64>("label")?),
+    };
+    Ok(Rejected {
+        pixel_area: d.int("pixel_area")?,
+        area: d.float("area")?,
+        bbox: <[usize; 4]>::try_from(bbox.as_slice())
+            .map_err(|_| d.err("bbox", "must hold 4 integers"))?,
+        label,
+        reason,
+    })
 }
 
 #[pymethods]
@@ -65,6 +123,88 @@ impl PyRejected {
     fn label(&self) -> Option<i64> {
         self.inner.label
     }
+    /// This Rejected as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the reason, the pixel and plane areas, ``bbox``, ``label`` and the reason's
+    /// own numbers (``min_area``; ``border_fraction`` and ``image_fraction``; ``piece_of``).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((40, 60), bool)
+    /// >>> mask[0:10, 20:30] = True
+    /// >>> rejected = gr.objects_from_mask(mask).rejected[0]
+    /// >>> sorted(rejected.to_dict())
+    /// ['area', 'bbox', 'label', 'pixel_area', 'reason', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        rejected_dict(py, &self.inner)
+    }
+
+    /// A Rejected from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as a known reason with its numbers; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Rejected
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((40, 60), bool)
+    /// >>> mask[0:10, 20:30] = True
+    /// >>> rejected = gr.objects_from_mask(mask).rejected[0]
+    /// >>> gr.Rejected.from_dict(json.loads(json.dumps(rejected.to_dict(), allow_nan=False))) == rejected
+    /// True
+    #[staticmethod]
+    fn from_dict(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Self {
+            inner: rejected_from(state)?,
+        })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let r = &self.inner;
+        state::hash_of(&[r.pixel_area as u64, r.bbox[0] as u64, r.bbox[1] as u64])
+    }
+
+    /// Equal when their dicts are.
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self) -> String {
         let [r0, c0, r1, c1] = self.inner.bbox;
         format!(
@@ -218,6 +358,148 @@ impl PyFrame {
         }
         Ok(self.objects[i as usize].clone_ref(py))
     }
+    /// This Frame as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds every object (:meth:`ImageObject.to_dict`), every rejected region
+    /// (:meth:`Rejected.to_dict`), the grey levels of the segmentation (None for masks and labels)
+    /// and the image's height and width.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> image = np.full((40, 60), 30, np.uint8)
+    /// >>> image[5:15, 5:15] = 200
+    /// >>> frame = gr.objects_from_image(image)
+    /// >>> sorted(frame.to_dict())
+    /// ['height', 'levels', 'objects', 'rejected', 'type', 'version', 'width']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let f = &self.inner;
+        let objects = f
+            .objects
+            .iter()
+            .map(|o| image_object_dict(py, o))
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = f
+            .rejected
+            .iter()
+            .map(|r| rejected_dict(py, r))
+            .collect::<PyResult<Vec<_>>>()?;
+        let levels = match f.levels {
+            None => None,
+            Some(l) => Some(
+                Out::new(py, "GreyLevels")?
+                    .float("threshold", l.threshold)?
+                    .set("bright_object", l.bright_object)?
+                    .float("background", l.background)?
+                    .float("foreground", l.foreground)?
+                    .done(),
+            ),
+        };
+        Ok(Out::new(py, "Frame")?
+            .set("objects", objects)?
+            .set("rejected", rejected)?
+            .set("levels", levels)?
+            .set("height", f.height)?
+            .set("width", f.width)?
+            .done())
+    }
+
+    /// A Frame from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as its objects and regions; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// Frame
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> image = np.full((40, 60), 30, np.uint8)
+    /// >>> image[5:15, 5:15] = 200
+    /// >>> frame = gr.objects_from_image(image)
+    /// >>> gr.Frame.from_dict(json.loads(json.dumps(frame.to_dict(), allow_nan=False))) == frame
+    /// True
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "Frame")?;
+        let objects = d
+            .list("objects")?
+            .iter()
+            .map(image_object_from)
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = d
+            .list("rejected")?
+            .iter()
+            .map(rejected_from)
+            .collect::<PyResult<Vec<_>>>()?;
+        let levels = match d.optional("levels")? {
+            None => None,
+            Some(l) => {
+                let l = In::new(&l, "GreyLevels")?;
+                Some(GreyLevels {
+                    threshold: l.float("threshold")?,
+                    bright_object: l.bool("bright_object")?,
+                    background: l.float("background")?,
+                    foreground: l.float("foreground")?,
+                })
+            }
+        };
+        let frame = Frame {
+            objects,
+            rejected,
+            levels,
+            height: d.int("height")?,
+            width: d.int("width")?,
+        };
+        Self::new(py, frame)
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[
+            self.objects.len() as u64,
+            self.inner.height as u64,
+            self.inner.width as u64,
+        ])
+    }
+
+    /// Equal when their dicts are.
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Frame(objects={}, rejected={}, shape=({}, {}))",
@@ -282,6 +564,162 @@ impl PyFramePlan {
     fn __len__(&self) -> usize {
         self.objects.len()
     }
+    /// This FramePlan as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the objects, the rejected regions, the plan of each object
+    /// (:meth:`Plan2D.to_dict`, None where it failed) and the errors.
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((60, 60), bool)
+    /// >>> mask[15:45, 10:50] = True
+    /// >>> result = gr.objects_from_mask(mask).plan(gr.Gripper(40.0, 2.0, 1.0))
+    /// >>> sorted(result.to_dict())
+    /// ['errors', 'objects', 'plans', 'rejected', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let objects = self
+            .objects
+            .iter()
+            .map(|o| image_object_dict(py, &o.get().inner))
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = self
+            .rejected
+            .iter()
+            .map(|r| rejected_dict(py, &r.get().inner))
+            .collect::<PyResult<Vec<_>>>()?;
+        let plans = self
+            .plans
+            .iter()
+            .map(|p| p.as_ref().map(|p| p.get().to_dict(py)).transpose())
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(Out::new(py, "FramePlan")?
+            .set("objects", objects)?
+            .set("rejected", rejected)?
+            .set("plans", plans)?
+            .set("errors", self.errors.clone())?
+            .done())
+    }
+
+    /// A FramePlan from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as one plan or one error per object; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// FramePlan
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((60, 60), bool)
+    /// >>> mask[15:45, 10:50] = True
+    /// >>> result = gr.objects_from_mask(mask).plan(gr.Gripper(40.0, 2.0, 1.0))
+    /// >>> gr.FramePlan.from_dict(json.loads(json.dumps(result.to_dict(), allow_nan=False))) == result
+    /// True
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = In::new(state, "FramePlan")?;
+        let objects = d
+            .list("objects")?
+            .iter()
+            .map(|o| Py::new(py, PyImageObject::new(py, image_object_from(o)?)?))
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = d
+            .list("rejected")?
+            .iter()
+            .map(|r| {
+                Py::new(
+                    py,
+                    PyRejected {
+                        inner: rejected_from(r)?,
+                    },
+                )
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        let plans = d
+            .list("plans")?
+            .iter()
+            .map(|p| {
+                if p.is_none() {
+                    Ok(None)
+                } else {
+                    Ok(Some(Py::new(py, PyPlan2D::from_dict(py, p)?)?))
+                }
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        let errors = d
+            .list("errors")?
+            .iter()
+            .map(|e| {
+                if e.is_none() {
+                    Ok(None)
+                } else {
+                    e.extract::<String>()
+                        .map(Some)
+                        .map_err(|_| d.err("errors", "must hold strings or None"))
+                }
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        if plans.len() != objects.len() || errors.len() != objects.len() {
+            return Err(d.err("plans", "and \"errors\" must hold one entry per object"));
+        }
+        if plans
+            .iter()
+            .zip(&errors)
+            .any(|(p, e)| p.is_some() == e.is_some())
+        {
+            return Err(d.err("errors", "must be None exactly where a plan is given"));
+        }
+        Ok(Self {
+            objects,
+            rejected,
+            plans,
+            errors,
+        })
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        state::hash_of(&[self.objects.len() as u64, self.rejected.len() as u64])
+    }
+
+    /// Equal when their dicts are.
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self) -> String {
         let planned = self.plans.iter().filter(|p| p.is_some()).count();
         format!(

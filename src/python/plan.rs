@@ -405,7 +405,7 @@ impl PyPlan2D {
     /// >>> plan = gr.plan_2d(contour, gr.Gripper(3.0, 0.5))
     /// >>> sorted(plan.to_dict())
     /// ['branches', 'delta_tolerance', 'grasps', 'landscape', 'type', 'version']
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let grasps = self
             .grasps
             .iter()
@@ -455,7 +455,7 @@ impl PyPlan2D {
     /// >>> gr.Plan2D.from_dict(json.loads(json.dumps(plan.to_dict(), allow_nan=False))) == plan
     /// True
     #[staticmethod]
-    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+    pub(crate) fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
         let d = In::new(state, "Plan2D")?;
         let grasps = d
             .list("grasps")?

@@ -320,6 +320,75 @@ impl PyImageObject {
     }
 }
 
+pub(crate) fn image_object_dict<'py>(
+    py: Python<'py>,
+    o: &ImageObject,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (contour, error) = match &o.contour {
+        Ok(c) => (Some(PyContour { inner: c.clone() }.to_dict(py)?), None),
+        Err(e) => (
+            None,
+            Some(
+                Out::new(py, "Error")?
+                    .set("category", e.category().as_str())?
+                    .set("message", e.to_string())?
+                    .done(),
+            ),
+        ),
+    };
+    Ok(Out::new(py, "ImageObject")?
+        .set("pixel_area", o.pixel_area)?
+        .float("area", o.area)?
+        .set("split", o.split)?
+        .set("label", o.label)?
+        .set("bbox", o.bbox.to_vec())?
+        .set("touches_border", o.touches_border)?
+        .points2("boundary", &o.boundary)?
+        .set("contour", contour)?
+        .set("error", error)?
+        .done())
+}
+
+pub(crate) fn image_object_from(state: &Bound<'_, PyAny>) -> PyResult<ImageObject> {
+    let d = In::new(state, "ImageObject")?;
+    let contour = match (d.optional("contour")?, d.optional("error")?) {
+        (Some(c), None) => Ok(PyContour::from_dict(&c)?.inner),
+        (None, Some(e)) => {
+            let e = In::new(&e, "Error")?;
+            let name = e.string("category")?;
+            let category = crate::error::ErrorCategory::ALL
+                .into_iter()
+                .find(|c| c.as_str() == name)
+                .ok_or_else(|| e.err("category", &format!("is not an error category: {name:?}")))?;
+            Err(crate::Error::Saved {
+                category,
+                message: e.string("message")?,
+            })
+        }
+        _ => return Err(d.err("contour", "or \"error\" must be given, not both")),
+    };
+    let bbox = d.ints::<usize>("bbox")?;
+    let label = match d.optional("label")? {
+        None => None,
+        Some(_) => Some(d.int::<i64>("label")?),
+    };
+    Ok(ImageObject {
+        pixel_area: d.int("pixel_area")?,
+        area: d.float("area")?,
+        split: d.bool("split")?,
+        label,
+        bbox: <[usize; 4]>::try_from(bbox.as_slice())
+            .map_err(|_| d.err("bbox", "must hold 4 integers"))?,
+        touches_border: d.bool("touches_border")?,
+        boundary: d
+            .rows::<2>("boundary")?
+            .iter()
+            .map(|p| Vec2::new(p[0], p[1]))
+            .collect(),
+        contour,
+    })
+}
+
 #[pymethods]
 impl PyImageObject {
     /// The fitted contour in plane coordinates, or None when the boundary could not be fitted (see ``error``).
@@ -368,6 +437,87 @@ impl PyImageObject {
     fn boundary<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         vec2_array(py, &self.inner.boundary)
     }
+    /// This ImageObject as plain values, ready for ``json.dumps``.
+    ///
+    /// The dict holds the pixel and plane areas, ``split``, ``label``, ``bbox``,
+    /// ``touches_border``, the boundary, and the contour (:meth:`Contour.to_dict`) or the fit's
+    /// error (its category and message).
+    ///
+    /// Every ``to_dict`` holds ``"type"`` (the class name) and ``"version"`` (of the layout, 1);
+    /// arrays are nested lists; a float that is not finite is None (NaN), ``"inf"`` or ``"-inf"``,
+    /// so ``json.dumps(d, allow_nan=False)`` accepts it. :meth:`from_dict` reads it back equal
+    /// (also after a JSON round trip); pickling goes through it.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     JSON-ready values.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((40, 60), bool)
+    /// >>> mask[10:30, 15:45] = True
+    /// >>> obj = gr.objects_from_mask(mask)[0]
+    /// >>> sorted(obj.to_dict())
+    /// ['area', 'bbox', 'boundary', 'contour', 'error', 'label', 'pixel_area', 'split', 'touches_border', 'type', 'version']
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        image_object_dict(py, &self.inner)
+    }
+
+    /// An ImageObject from what :meth:`to_dict` returned (or its JSON read back).
+    ///
+    /// Validated as its fields' kinds, with exactly one of a contour and an error; the result equals the saved object.
+    ///
+    /// Parameters
+    /// ----------
+    /// state : dict
+    ///     A dict of :meth:`to_dict`'s layout.
+    ///
+    /// Returns
+    /// -------
+    /// ImageObject
+    ///     The restored object.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     Not a dict of this type and a known version, a missing key or a value of the wrong
+    ///     kind (the message names the key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import json
+    /// >>> import numpy as np, graspar_rs as gr
+    /// >>> mask = np.zeros((40, 60), bool)
+    /// >>> mask[10:30, 15:45] = True
+    /// >>> obj = gr.objects_from_mask(mask)[0]
+    /// >>> gr.ImageObject.from_dict(json.loads(json.dumps(obj.to_dict(), allow_nan=False))) == obj
+    /// True
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Self::new(py, image_object_from(state)?)
+    }
+
+    #[pyo3(name = "__reduce__")]
+    fn reduce<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        state::reduce::<Self>(py, self.to_dict(py)?)
+    }
+
+    /// Consistent with ``==``.
+    fn __hash__(&self) -> u64 {
+        let o = &self.inner;
+        state::hash_of(&[o.pixel_area as u64, o.bbox[0] as u64, o.bbox[1] as u64])
+    }
+
+    /// Equal when their dicts are.
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<Self>() {
+            Ok(o) => self.to_dict(py)?.eq(o.get().to_dict(py)?),
+            Err(_) => Ok(false),
+        }
+    }
+
     fn __repr__(&self) -> String {
         let [r0, c0, r1, c1] = self.inner.bbox;
         format!(

@@ -301,13 +301,19 @@ def test_bad_dicts_name_what_is_wrong(ellipsoid_view):
 JUNK = [None, True, -1, 2**70, 1e308, float("nan"), "inf", "x", [], [1.0], [[1.0, 2.0]], {}, {"type": "Contour"}]
 
 
-@pytest.mark.parametrize("name", sorted(PROPERTIES) + ["Plan2D"])
+@pytest.mark.parametrize("name", sorted(PROPERTIES) + ["Plan2D", "ImageObject", "Rejected", "Frame", "FramePlan"])
 def test_mutated_dicts_raise_only_library_errors(name, ellipsoid_view):
     mesh, view, plan, contacts = ellipsoid_view
     samples = {"Contour": view.contour(), "Gripper": gr.Gripper(4.0, 0.5), "Grasp2D": plan.best, "Plan2D": plan,
                "Contacts3D": contacts, "CameraModel": gr.CameraModel(600.0, 600.0, 320.0, 240.0),
                "RotationSettings": gr.RotationSettings(), "RotationStep": gr.rotation_step(contacts),
                "Mesh": gr.shapes.icosphere(1.0, 1), "Silhouette": gr.silhouette(gr.shapes.icosphere(1.0, 1), np.eye(3))}
+    mask = np.zeros((40, 60), bool)
+    mask[0:8, 20:30] = True
+    mask[12:32, 15:45] = True
+    frame = gr.objects_from_mask(mask)
+    samples.update(ImageObject=frame[0], Rejected=frame.rejected[0], Frame=frame,
+                   FramePlan=frame.plan(gr.Gripper(40.0, 2.0, 1.0)))
     obj = samples[name]
     cls = type(obj)
     d = obj.to_dict()
@@ -375,3 +381,76 @@ def test_saved_plans_follow_the_versioned_schema():
     bad[3]["extra"] = 1
     for b in bad:
         assert not validator.is_valid(b)
+
+
+def frame_attrs(frame):
+    objs = [(o.pixel_area, raw(o.area), o.split, o.label, o.bbox, o.touches_border, raw(o.boundary), o.error,
+             None if o.contour is None else attrs(o.contour)) for o in frame.objects]
+    rej = [(r.reason, r.message, r.pixel_area, raw(r.area), r.bbox, r.label) for r in frame.rejected]
+    return objs, rej
+
+
+def test_frames_of_a_real_photograph_round_trip_and_plan_alike():
+    data = pytest.importorskip("skimage.data")
+    frame = gr.objects_from_image(data.coins(), pixel_size=0.25)
+    assert len(frame) >= 20 and len(frame.rejected) > 0
+    gripper = gr.Gripper(15.0, 0.5, 0.25)
+    for back in round_trips(frame):
+        assert frame_attrs(back) == frame_attrs(frame)
+        assert (back.threshold, back.bright_object, back.shape) == (frame.threshold, frame.bright_object, frame.shape)
+        assert back == frame and hash(back) == hash(frame)
+    result = frame.plan(gripper)
+    back = gr.Frame.from_dict(json.loads(json.dumps(frame.to_dict(), allow_nan=False)))
+    again = back.plan(gripper)
+    assert again.errors == result.errors
+    assert [None if p is None else attrs(p) for p in again.plans] == [None if p is None else attrs(p) for p in result.plans]
+    for restored in round_trips(result):
+        assert restored.errors == result.errors
+        assert [None if p is None else attrs(p) for p in restored.plans] == [None if p is None else attrs(p) for p in result.plans]
+        assert frame_attrs(restored) == frame_attrs(result)
+    for obj in frame.rejected[:3] + frame.objects[:3]:
+        for b in round_trips(obj):
+            assert b == obj and b.to_dict() == obj.to_dict()
+
+
+def test_an_object_whose_fit_failed_keeps_its_error_and_category():
+    # a lone pixel: too few outline points for a contour; and a disc beside it
+    mask = np.zeros((40, 40), bool)
+    mask[5, 5] = True
+    yy, xx = np.mgrid[0:40, 0:40]
+    mask |= np.hypot(yy - 22, xx - 22) < 10
+    frame = gr.objects_from_mask(mask, min_area=1)
+    assert [o.error is None for o in frame.objects] == [True, False]
+    assert "at least 8 distinct points" in frame.objects[1].error
+    for back in round_trips(frame):
+        assert [o.error for o in back.objects] == [o.error for o in frame.objects]
+        assert back.objects[1].contour is None
+    bad = frame.objects[1].to_dict()
+    bad["error"] = {**bad["error"], "category": "mood"}
+    with pytest.raises(gr.InvalidInputError, match="not an error category"):
+        gr.ImageObject.from_dict(bad)
+    both = {**frame.objects[0].to_dict(), "error": frame.objects[1].to_dict()["error"]}
+    with pytest.raises(gr.InvalidInputError, match="not both"):
+        gr.ImageObject.from_dict(both)
+    result = frame.plan(gr.Gripper(30.0, 0.5))
+    again = gr.Frame.from_dict(frame.to_dict()).plan(gr.Gripper(30.0, 0.5))
+    assert again.errors == result.errors
+
+
+def frame_in_worker(seed):
+    rng = np.random.default_rng(seed)
+    image = np.full((120, 160), 40, np.uint8)
+    yy, xx = np.mgrid[0:120, 0:160]
+    for cy, cx in ((35, 40), (80, 110), (40, 120)):
+        image[np.hypot(yy - cy - rng.uniform(-3, 3), (xx - cx) / rng.uniform(0.7, 1.3)) < rng.uniform(10, 18)] = 200
+    frame = gr.objects_from_image(image, pixel_size=0.5)
+    return frame, frame.plan(gr.Gripper(20.0, 0.5, 0.5))
+
+
+def test_frames_and_their_plans_cross_a_multiprocessing_pool():
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        got = pool.map(frame_in_worker, range(4))
+    for seed, (frame, result) in enumerate(got):
+        here_frame, here_result = frame_in_worker(seed)
+        assert frame_attrs(frame) == frame_attrs(here_frame)
+        assert [attrs(p) for p in result.plans] == [attrs(p) for p in here_result.plans]
