@@ -5,7 +5,7 @@
 mod angle;
 mod floor;
 pub(crate) mod grid;
-pub mod outer_boundary;
+pub(crate) mod outer_boundary;
 pub mod polygon;
 mod vector;
 

@@ -2,7 +2,8 @@
 //! crossing, simplicity (self-intersections, close segment pairs), and the clean-up of closed
 //! point lists (duplicates, a canonical start, densification).
 //!
-//! The outer boundary of a set of segments is in [`crate::geometry::outer_boundary`].
+//! The outer boundary of a set of segments (the silhouette's and the finger offset's) is
+//! computed in the crate's `geometry::outer_boundary` module.
 
 use super::Vec2;
 use std::ops::ControlFlow;

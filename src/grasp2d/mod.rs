@@ -6,7 +6,7 @@
 
 mod algorithm1;
 mod escape;
-pub mod inscribed;
+pub(crate) mod inscribed;
 mod landscape;
 mod tangent_lines;
 pub mod triangle;

@@ -26,6 +26,6 @@ mod manifold;
 mod seeds;
 
 pub use branches::{trace_branches, Branch, TraceOptions};
-pub use continuation::{Node, DELTA_FLOOR};
-pub use manifold::{relabel_x, wrap_half, Eval, Manifold, X3};
+pub use continuation::Node;
+pub use manifold::{relabel_x, wrap_half, Manifold, X3};
 pub use seeds::SeedFinder;
