@@ -381,7 +381,11 @@ impl PyMesh {
             "Mesh(vertices={}, faces={}, closed={}, dropped={})",
             self.inner.vertices().len(),
             self.inner.faces().len(),
-            r.is_closed_manifold(),
+            if r.is_closed_manifold() {
+                "True"
+            } else {
+                "False"
+            },
             r.degenerate_faces + r.duplicate_faces
         )
     }
