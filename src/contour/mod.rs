@@ -90,6 +90,7 @@ impl Contour {
     /// # Errors
     /// As [`Contour::from_control_points`], and [`Error::Parameter`] for a negative or
     /// non-finite `fit_rms` or `smoothing`.
+    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
     pub(crate) fn from_parts(ctrl: &[[f64; 2]], fit_rms: f64, smoothing: f64) -> Result<Self> {
         for (name, v) in [("fit_rms", fit_rms), ("smoothing", smoothing)] {
             if !(v >= 0.0 && v.is_finite()) {

@@ -156,6 +156,7 @@ impl Contacts3D {
     /// # Errors
     /// As [`Contacts3D::with_grasp`], and [`Error::Contacts`] for a normal or direction that
     /// is not a horizontal unit vector.
+    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
     pub(crate) fn from_parts(
         points: [Vec3; 3],
         normals: [Vec3; 3],

@@ -88,6 +88,7 @@ impl Silhouette {
     ///
     /// # Errors
     /// [`Error::NonFinite`] or [`Error::Parameter`] naming the part that is wrong.
+    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
     pub(crate) fn validated(self) -> Result<Self> {
         let bad = |name: &str, what: String| Err(Error::param(name, what));
         if self.outline.len() < 3 {

@@ -279,6 +279,7 @@ impl Mesh {
     /// # Errors
     /// As [`Mesh::new`], and [`Error::Mesh`] when the triangles are not all kept (they are not
     /// a saved mesh's) or the counts do not add up.
+    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
     pub(crate) fn from_parts(
         vertices: Vec<[f64; 3]>,
         faces: Vec<[u32; 3]>,

@@ -34,6 +34,7 @@ mod result;
 
 pub use options::{Closing, RotationOptions, SolverSettings, TwistOrigin};
 pub use programme::{rotation_step, RotationSolver};
+#[cfg(feature = "python")]
 pub(crate) use result::solver_status_named;
 pub use result::{RotationStatus, RotationStep};
 

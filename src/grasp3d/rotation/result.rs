@@ -77,6 +77,7 @@ pub(super) fn solver_status_name(s: SolverStatus) -> &'static str {
 
 /// The name [`solver_status_name`] gives, as the static string itself (None for a name that
 /// is not one of clarabel's statuses): for restoring a saved step.
+#[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
 pub(crate) fn solver_status_named(name: &str) -> Option<&'static str> {
     use SolverStatus::*;
     [
@@ -100,6 +101,7 @@ pub(crate) fn solver_status_named(name: &str) -> Option<&'static str> {
 
 impl RotationStatus {
     /// The status named by [`RotationStatus::as_str`].
+    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
     pub(crate) fn named(name: &str) -> Option<Self> {
         [
             Self::Optimal,
