@@ -204,12 +204,23 @@ impl Contour {
         // lies within |C''| h² / 8 of it (h = 1 / n): with C'' linear on a span, that is
         // the larger second difference of the span's control points over 8 per_span².
         let ctrl = local.control_points();
-        let dd = |i: usize| {
-            let c = |k: usize| ctrl[(i + m + k - 1) % m];
+        let mut margin: Vec<f64> = Vec::with_capacity(n);
+        for i in 0..m {
+            // control points i − 1 .. i + 2 of span i (no division on this path)
+            let c = |k: usize| {
+                let j = i + m + k - 1;
+                ctrl[if j >= 2 * m {
+                    j - 2 * m
+                } else if j >= m {
+                    j - m
+                } else {
+                    j
+                }]
+            };
             let (a, b) = (c(0) - c(1) * 2.0 + c(2), c(1) - c(2) * 2.0 + c(3));
-            a.norm().max(b.norm()) / (8 * per_span * per_span) as f64
-        };
-        let margin: Vec<f64> = (0..n).map(|k| dd(k / per_span) * 1.01).collect();
+            let dd = a.norm().max(b.norm()) / (8 * per_span * per_span) as f64;
+            margin.extend(std::iter::repeat_n(dd * 1.01, per_span));
+        }
         let crossing = |i: usize, j: usize| {
             Err(Error::SplineSelfIntersecting {
                 detail: format!(

@@ -86,6 +86,25 @@ pub fn find_self_intersection(points: &[Vec2]) -> Option<(usize, usize)> {
     )
 }
 
+/// The indices of `keys` in increasing order of the keys (ties by index; `-0.0` before
+/// `0.0`, as `f64::total_cmp`): each key's bits, ordered as unsigned integers, packed with
+/// its index into one `u128`, so the sort compares plain integers (markedly fewer
+/// instructions than comparing floats through a closure).
+fn order_by_key(keys: &[f64]) -> Vec<u32> {
+    let mut packed: Vec<u128> = keys
+        .iter()
+        .enumerate()
+        .map(|(i, k)| {
+            let b = k.to_bits();
+            // total_cmp's order: flip every bit of a negative, the sign bit of a positive
+            let ordered = if b >> 63 == 1 { !b } else { b | (1 << 63) };
+            (u128::from(ordered) << 32) | i as u128
+        })
+        .collect();
+    packed.sort_unstable();
+    packed.into_iter().map(|p| p as u32).collect()
+}
+
 /// The sweep shared by [`find_self_intersection`] and [`close_segment_pairs`]: segments of
 /// the closed polyline (segment `i` from point `i` to `i + 1`) in order of their boxes' low
 /// x, each box grown by `grow(i)`; `visit(i, j, [a, b, c, d])` is called for every pair whose
@@ -112,16 +131,11 @@ fn sweep_pairs(
             )
         })
         .collect();
-    let mut order: Vec<(f64, u32)> = segs
-        .iter()
-        .enumerate()
-        .map(|(i, s)| (s.2, i as u32))
-        .collect();
-    order.sort_unstable_by(|p, q| p.0.total_cmp(&q.0));
+    let order = order_by_key(&segs.iter().map(|s| s.2).collect::<Vec<_>>());
     let mut active: Vec<usize> = Vec::new();
-    for &(lo, i) in &order {
+    for &i in &order {
         let i = i as usize;
-        let (a, b, _, _, ylo, yhi) = segs[i];
+        let (a, b, lo, _, ylo, yhi) = segs[i];
         let mut k = 0;
         while k < active.len() {
             let j = active[k];
@@ -306,6 +320,37 @@ mod tests {
 
     fn v(x: f64, y: f64) -> Vec2 {
         Vec2::new(x, y)
+    }
+
+    #[test]
+    fn key_order_is_the_comparison_sort_with_ties_by_index() {
+        // keys of one sign and exponent (the passes skip), of both signs, repeated, ±0, ±inf
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rand = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in [0, 1, 5, 63, 64, 65, 300, 1000] {
+            for case in 0..4 {
+                let keys: Vec<f64> = (0..n)
+                    .map(|i| match case {
+                        0 => 0.5 + 0.25 * rand(),
+                        1 => 2.0 * rand() - 1.0,
+                        2 => ((4.0 * rand()) as i64 - 2) as f64,
+                        _ => [0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, 1e-300, -1e300][i % 6],
+                    })
+                    .collect();
+                let mut want: Vec<u32> = (0..n as u32).collect();
+                want.sort_by(|&a, &b| {
+                    keys[a as usize]
+                        .total_cmp(&keys[b as usize])
+                        .then(a.cmp(&b))
+                });
+                assert_eq!(order_by_key(&keys), want, "n {n} case {case}");
+            }
+        }
     }
 
     #[test]

@@ -81,7 +81,7 @@ pub fn chord_length_params(points: &[Vec2]) -> Vec<f64> {
     let mut acc = 0.0;
     for j in 0..n {
         t.push(acc);
-        acc += (points[(j + 1) % n] - points[j]).norm();
+        acc += (points[if j + 1 == n { 0 } else { j + 1 }] - points[j]).norm();
     }
     if acc > 0.0 {
         for v in &mut t {
@@ -114,8 +114,11 @@ fn assemble(
             return;
         }
         // rows span-1 .. span+2 modulo m
+        let mut row = if span == 0 { m - 1 } else { span - 1 };
         for r in 0..4 {
-            let row = (span + m - 1 + r) % m;
+            if r > 0 {
+                row = if row + 1 == m { 0 } else { row + 1 };
+            }
             rhs[row][0] += b[r][0];
             rhs[row][1] += b[r][1];
             // A[row][row + d] is stored at upper[row][d]: consecutive indices modulo m

@@ -25,15 +25,19 @@ pub(super) fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
         kappa.push((d1.x * d2.y - d1.y * d2.x) / (sp * sp * sp));
         speed.push(sp / n as f64); // arc length per sample step
     });
-    let at = |v: &Vec<f64>, k: isize| v[k.rem_euclid(n as isize) as usize];
     let mut c4 = vec![0.0; n];
-    for j in 0..n as isize {
-        let hm = 0.5 * (at(&speed, j - 1) + at(&speed, j));
-        let hp = 0.5 * (at(&speed, j) + at(&speed, j + 1));
-        let (km, k0, kp) = (at(&kappa, j - 1), at(&kappa, j), at(&kappa, j + 1));
+    for j in 0..n {
+        // neighbours round the closed curve, without a division per sample
+        let (jm, jp) = (
+            if j == 0 { n - 1 } else { j - 1 },
+            if j + 1 == n { 0 } else { j + 1 },
+        );
+        let hm = 0.5 * (speed[jm] + speed[j]);
+        let hp = 0.5 * (speed[j] + speed[jp]);
+        let (km, k0, kp) = (kappa[jm], kappa[j], kappa[jp]);
         let d1 = (kp - km) / (hm + hp);
         let d2 = 2.0 * (hm * kp - (hm + hp) * k0 + hp * km) / (hm * hp * (hm + hp));
-        c4[j as usize] = ((d2 - k0 * k0 * k0).powi(2) + 9.0 * (k0 * d1).powi(2)).sqrt();
+        c4[j] = ((d2 - k0 * k0 * k0).powi(2) + 9.0 * (k0 * d1).powi(2)).sqrt();
     }
     // knots per span: density (|C''''|^(2/9) per unit arc length) times the span's length
     let mut w: Vec<f64> = (0..m)
@@ -45,7 +49,13 @@ pub(super) fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
         .collect();
     // light smoothing over neighbouring spans
     w = (0..m)
-        .map(|k| 0.25 * w[(k + m - 1) % m] + 0.5 * w[k] + 0.25 * w[(k + 1) % m])
+        .map(|k| {
+            let (km, kp) = (
+                if k == 0 { m - 1 } else { k - 1 },
+                if k + 1 == m { 0 } else { k + 1 },
+            );
+            0.25 * w[km] + 0.5 * w[k] + 0.25 * w[kp]
+        })
         .collect();
     let top = w.iter().cloned().fold(0.0, f64::max);
     for v in &mut w {
