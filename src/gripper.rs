@@ -6,10 +6,43 @@ use crate::error::{Error, Result};
 /// palm centre, with `closed_radius ≤ δ ≤ open_radius`, and cylindrical fingers of radius
 /// `finger_radius`. δ is always the radius of the finger *axes*.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "GripperParts", into = "GripperParts")
+)]
 pub struct Gripper {
     open_radius: f64,
     closed_radius: f64,
     finger_radius: f64,
+}
+
+/// A saved gripper's `serde` layout, read back through [`Gripper::new`] (validated).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct GripperParts {
+    open_radius: f64,
+    closed_radius: f64,
+    finger_radius: f64,
+}
+
+#[cfg(feature = "serde")]
+impl From<Gripper> for GripperParts {
+    fn from(g: Gripper) -> Self {
+        Self {
+            open_radius: g.open_radius,
+            closed_radius: g.closed_radius,
+            finger_radius: g.finger_radius,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<GripperParts> for Gripper {
+    type Error = Error;
+    fn try_from(p: GripperParts) -> Result<Self> {
+        Gripper::new(p.open_radius, p.closed_radius, p.finger_radius)
+    }
 }
 
 impl Gripper {

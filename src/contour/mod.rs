@@ -20,6 +20,11 @@ pub use fit_ladder::{DENSE_SAMPLES, MIN_POINTS, RELATIVE_RESOLUTION, SMOOTHING_L
 
 /// A closed, counter-clockwise, simple contour represented by a periodic cubic B-spline.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "ContourParts", into = "ContourParts")
+)]
 pub struct Contour {
     spline: PeriodicSpline,
     length: f64,
@@ -27,6 +32,35 @@ pub struct Contour {
     rms: f64,
     smoothing: f64,
     centroid: Vec2,
+}
+
+/// What a saved contour holds (its `serde` layout): the control points, counter-clockwise,
+/// and the fit's RMS distance and smoothing; read back through [`Contour::from_parts`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct ContourParts {
+    control_points: Vec<[f64; 2]>,
+    fit_rms: f64,
+    smoothing: f64,
+}
+
+#[cfg(feature = "serde")]
+impl From<Contour> for ContourParts {
+    fn from(c: Contour) -> Self {
+        Self {
+            control_points: c.control_points().iter().map(|p| [p.x, p.y]).collect(),
+            fit_rms: c.rms,
+            smoothing: c.smoothing,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<ContourParts> for Contour {
+    type Error = Error;
+    fn try_from(p: ContourParts) -> Result<Self> {
+        Contour::from_parts(&p.control_points, p.fit_rms, p.smoothing)
+    }
 }
 
 /// Centre (bounding-box middle) and size (half the bounding-box diagonal) of points.
@@ -90,7 +124,7 @@ impl Contour {
     /// # Errors
     /// As [`Contour::from_control_points`], and [`Error::Parameter`] for a negative or
     /// non-finite `fit_rms` or `smoothing`.
-    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
+    #[cfg_attr(not(any(feature = "python", feature = "serde")), allow(dead_code))] // restores saved objects
     pub(crate) fn from_parts(ctrl: &[[f64; 2]], fit_rms: f64, smoothing: f64) -> Result<Self> {
         for (name, v) in [("fit_rms", fit_rms), ("smoothing", smoothing)] {
             if !(v >= 0.0 && v.is_finite()) {

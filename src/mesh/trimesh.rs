@@ -76,6 +76,11 @@ pub(crate) struct EdgeTopology {
 
 /// A triangle mesh: vertices `(V, 3)`, triangles `(F, 3)` of vertex indices.
 #[derive(Clone)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "MeshParts", into = "MeshParts")
+)]
 pub struct Mesh {
     vertices: Vec<[f64; 3]>,
     faces: Vec<[u32; 3]>,
@@ -90,6 +95,45 @@ pub struct Mesh {
     /// parry's mesh, built when first needed
     trimesh: OnceLock<TriMesh>,
     size: f64,
+}
+
+/// A saved mesh's `serde` layout: the vertices, the kept triangles and the counts of
+/// triangles construction was given and dropped; read back through [`Mesh::from_parts`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct MeshParts {
+    vertices: Vec<[f64; 3]>,
+    faces: Vec<[u32; 3]>,
+    input_faces: usize,
+    degenerate_faces: usize,
+    duplicate_faces: usize,
+}
+
+#[cfg(feature = "serde")]
+impl From<Mesh> for MeshParts {
+    fn from(m: Mesh) -> Self {
+        Self {
+            input_faces: m.report.input_faces,
+            degenerate_faces: m.report.degenerate_faces,
+            duplicate_faces: m.report.duplicate_faces,
+            vertices: m.vertices,
+            faces: m.faces,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<MeshParts> for Mesh {
+    type Error = Error;
+    fn try_from(p: MeshParts) -> Result<Self> {
+        Mesh::from_parts(
+            p.vertices,
+            p.faces,
+            p.input_faces,
+            p.degenerate_faces,
+            p.duplicate_faces,
+        )
+    }
 }
 
 impl std::fmt::Debug for Mesh {
@@ -279,7 +323,7 @@ impl Mesh {
     /// # Errors
     /// As [`Mesh::new`], and [`Error::Mesh`] when the triangles are not all kept (they are not
     /// a saved mesh's) or the counts do not add up.
-    #[cfg_attr(not(feature = "python"), allow(dead_code))] // restores saved Python objects
+    #[cfg_attr(not(any(feature = "python", feature = "serde")), allow(dead_code))] // restores saved objects
     pub(crate) fn from_parts(
         vertices: Vec<[f64; 3]>,
         faces: Vec<[u32; 3]>,
