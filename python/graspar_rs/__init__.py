@@ -59,7 +59,7 @@ from ._core import (
     normal_matrix,
     rotation_step,
 )
-from ._core import Mesh, Silhouette, contacts_3d, silhouette
+from ._core import Mesh, Silhouette, check_rotation, contacts_3d, silhouette
 from . import shapes
 from ._frame import plan_frame
 from .meshes import as_mesh
@@ -118,6 +118,7 @@ __all__ = [
     "rotation_step",
     "Mesh",
     "Silhouette",
+    "check_rotation",
     "contacts_3d",
     "shapes",
     "silhouette",

@@ -32,6 +32,7 @@ __all__ = [
     "Silhouette",
     "__version__",
     "algorithm1",
+    "check_rotation",
     "grey_levels",
     "contacts_3d",
     "min_triangle_on_lines",
@@ -3324,6 +3325,38 @@ def silhouette(mesh: Union[Mesh, _MeshLike], rotation: _ArrayLike) -> Silhouette
     >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
     >>> round(view.area, 1)
     18.8
+    """
+
+def check_rotation(rotation: _ArrayLike) -> _FloatArray:
+    """Checks that a matrix is a rotation: finite, orthonormal and of determinant +1.
+
+    The check every function that takes a view's rotation makes (to 1e-6 on the entries of
+    RᵀR − I and on the determinant).
+
+    Parameters
+    ----------
+    rotation : array_like, shape (3, 3)
+        Candidate rotation.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        A float64 copy of ``rotation``.
+
+    Raises
+    ------
+    InvalidInputError
+        Not a finite (3, 3) array, not orthonormal, or a reflection (determinant −1).
+
+    Examples
+    --------
+    >>> import numpy as np, graspar_rs as gr
+    >>> gr.check_rotation(np.eye(3)).dtype
+    dtype('float64')
+    >>> gr.check_rotation(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    graspar_rs.InvalidInputError: invalid parameter rotation: must have determinant +1 (a rotation, not a reflection), got -1.000000
     """
 
 def contacts_3d(grasp: Grasp2D, silhouette: Silhouette) -> Contacts3D:

@@ -787,6 +787,51 @@ pub fn silhouette_py(
     Ok(PySilhouette { inner })
 }
 
+/// Checks that a matrix is a rotation: finite, orthonormal and of determinant +1.
+///
+/// The check every function that takes a view's rotation makes (to 1e-6 on the entries of
+/// RᵀR − I and on the determinant).
+///
+/// Parameters
+/// ----------
+/// rotation : array_like, shape (3, 3)
+///     Candidate rotation.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (3, 3)
+///     A float64 copy of ``rotation``.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Not a finite (3, 3) array, not orthonormal, or a reflection (determinant −1).
+///
+/// Examples
+/// --------
+/// >>> import numpy as np, graspar_rs as gr
+/// >>> gr.check_rotation(np.eye(3)).dtype
+/// dtype('float64')
+/// >>> gr.check_rotation(np.diag([1.0, 1.0, -1.0]))
+/// Traceback (most recent call last):
+/// ...
+/// graspar_rs.InvalidInputError: invalid parameter rotation: must have determinant +1 (a rotation, not a reflection), got -1.000000
+#[pyfunction]
+#[pyo3(name = "check_rotation")]
+pub fn check_rotation_py<'py>(
+    py: Python<'py>,
+    rotation: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let r = rotation_arg(rotation)?;
+    crate::mesh::check_rotation(&r)?;
+    Ok(matrix(
+        py,
+        3,
+        3,
+        (0..9).map(|k| r[(k / 3, k % 3)]).collect(),
+    ))
+}
+
 /// Three 3D contacts of a grasp planned on the silhouette's contour.
 ///
 /// Each contact is the rim point above the 2D contact (its depth along Z_g from the
@@ -1097,6 +1142,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyMesh>()?;
     m.add_class::<PySilhouette>()?;
     m.add_function(wrap_pyfunction!(silhouette_py, m)?)?;
+    m.add_function(wrap_pyfunction!(check_rotation_py, m)?)?;
     m.add_function(wrap_pyfunction!(contacts_3d_py, m)?)?;
     m.add_function(wrap_pyfunction!(shape_icosphere, m)?)?;
     m.add_function(wrap_pyfunction!(shape_ellipsoid, m)?)?;

@@ -309,3 +309,24 @@ def test_binary_stl_round_trip(tmp_path):
     assert len(m.faces) == len(mesh.faces) and m.is_closed
     r = rotations(1, seed=9)[0]
     assert abs(gr.silhouette(m, r).area - gr.silhouette(mesh, r).area) < 1e-5
+
+
+def test_check_rotation_accepts_rotations_and_names_what_else_is_wrong():
+    from graspar_rs.viewpoint import check_rotation as loop_check
+
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        r = q * np.sign(np.linalg.det(q))  # a proper rotation (oracle: numpy's QR and det)
+        for check in (gr.check_rotation, loop_check):
+            out = check(r)
+            assert out.dtype == np.float64 and np.array_equal(out, r) and out is not r
+        with pytest.raises(gr.InvalidInputError, match="determinant"):
+            gr.check_rotation(-r)  # a reflection
+        bent = r + 1e-4 * rng.normal(size=(3, 3))
+        with pytest.raises(gr.InvalidInputError, match="orthonormal"):
+            loop_check(bent)
+        assert np.array_equal(gr.check_rotation(r + 1e-9), r + 1e-9)  # within 1e-6
+    for bad in (np.eye(2), np.full((3, 3), np.nan), "x"):
+        with pytest.raises(gr.InvalidInputError, match="rotation"):
+            gr.check_rotation(bad)

@@ -21,6 +21,7 @@ from typing import Any, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .._core import InvalidInputError
+from .._core import check_rotation as _core_check_rotation
 
 __all__ = [
     "Chart",
@@ -452,11 +453,7 @@ def check_rotation(r: Any) -> np.ndarray:
     >>> check_rotation(2 * np.eye(3))
     Traceback (most recent call last):
     ...
-    graspar_rs.InvalidInputError: rotation must be a proper rotation matrix (RᵀR = I, det R = +1)
+    graspar_rs.InvalidInputError: invalid parameter rotation: must be orthonormal (|RᵀR − I| = 3.000e0 > 1e-6)
     """
-    m = np.asarray(r, dtype=float)
-    if m.shape != (3, 3) or not np.all(np.isfinite(m)):
-        raise InvalidInputError(f"rotation must be a finite 3 x 3 matrix, got shape {m.shape}")
-    if np.abs(m.T @ m - np.eye(3)).max() > 1e-6 or abs(np.linalg.det(m) - 1.0) > 1e-6:
-        raise InvalidInputError("rotation must be a proper rotation matrix (RᵀR = I, det R = +1)")
-    return m.copy()
+    # the compiled check, the one every view function makes
+    return _core_check_rotation(r)
