@@ -97,8 +97,8 @@ pub use gripper::Gripper;
 pub use mesh::{silhouette, Mesh, MeshReport, RimPoint, Silhouette};
 pub use pipeline::batch;
 pub use pipeline::{
-    contacts_3d, plan_2d_batch, plan_2d_batch_with_threads, plan_frame, plan_image,
-    plan_image_batch, plan_mask, plan_mask_batch, render_rgbd, RgbdImage, RgbdOptions,
+    contacts_3d, contacts_at_depths, plan_2d_batch, plan_2d_batch_with_threads, plan_frame,
+    plan_image, plan_image_batch, plan_mask, plan_mask_batch, render_rgbd, RgbdImage, RgbdOptions,
 };
 pub use spline::{FitOptions, PeriodicSpline};
 pub use vision::{

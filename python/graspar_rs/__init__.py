@@ -59,7 +59,7 @@ from ._core import (
     normal_matrix,
     rotation_step,
 )
-from ._core import Mesh, Silhouette, check_rotation, contacts_3d, silhouette
+from ._core import Mesh, Silhouette, check_rotation, contacts_3d, contacts_at_depths, silhouette
 from . import shapes
 from ._frame import plan_frame
 from .meshes import as_mesh
@@ -120,6 +120,7 @@ __all__ = [
     "Silhouette",
     "check_rotation",
     "contacts_3d",
+    "contacts_at_depths",
     "shapes",
     "silhouette",
     "CallbackViewSource",

@@ -35,6 +35,7 @@ __all__ = [
     "check_rotation",
     "grey_levels",
     "contacts_3d",
+    "contacts_at_depths",
     "min_triangle_on_lines",
     "objects_from_image",
     "objects_from_labels",
@@ -3391,6 +3392,42 @@ def contacts_3d(grasp: Grasp2D, silhouette: Silhouette) -> Contacts3D:
     >>> contacts = gr.contacts_3d(grasp, view)
     >>> contacts.points.shape, round(contacts.delta, 3) == round(grasp.delta, 3)
     ((3, 3), True)
+    """
+
+def contacts_at_depths(grasp: Grasp2D, depths: _ArrayLike) -> Contacts3D:
+    """Three 3D contacts of a grasp at given rim depths (from a depth camera, say).
+
+    The lift of :func:`contacts_3d` with the depths given instead of read from a
+    silhouette: points ``(x_i, y_i, z_i)`` with ``(x_i, y_i)`` the grasp's contacts,
+    horizontal inward normals, horizontal directions from each finger toward the grasp
+    centre; the grasp's centre and δ are kept.
+
+    Parameters
+    ----------
+    grasp : Grasp2D
+        The grasp.
+    depths : array_like, shape (3,)
+        Rim depth z of the contacts F1, F2, F3 along Z_g, in the grasp's units.
+
+    Returns
+    -------
+    Contacts3D
+        The contacts in the gripper frame.
+
+    Raises
+    ------
+    InvalidInputError
+        Not three depths, or a NaN or infinite one.
+    ContactError
+        Degenerate contacts.
+
+    Examples
+    --------
+    >>> import numpy as np, graspar_rs as gr
+    >>> t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    >>> grasp = gr.plan_2d(gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)]), gr.Gripper(3.0, 0.5)).best
+    >>> gr.contacts_at_depths(grasp, [0.1, 0.2, 0.3]).points[:, 2].tolist()
+    [0.1, 0.2, 0.3]
     """
 
 def shape_icosphere(radius: float = 1.0, frequency: int = 8) -> Mesh:

@@ -23,12 +23,9 @@ pub const MAX_CONTACT_OFFSET: f64 = 0.05;
 /// outline, and as [`Contacts3D::with_grasp`].
 pub fn contacts_3d(grasp: &Grasp2D, silhouette: &Silhouette) -> Result<Contacts3D> {
     let size = silhouette.size();
-    let mut points = [Vec3::zeros(); 3];
-    let mut normals = [Vec3::zeros(); 3];
-    let mut directions = [Vec3::zeros(); 3];
+    let mut depths = [0.0; 3];
     for i in 0..3 {
-        let q = grasp.contacts[i];
-        let rim = silhouette.rim_point(q);
+        let rim = silhouette.rim_point(grasp.contacts[i]);
         if rim.distance.is_nan() || rim.distance > MAX_CONTACT_OFFSET * size {
             return Err(Error::Contacts {
                 reason: format!(
@@ -38,7 +35,25 @@ pub fn contacts_3d(grasp: &Grasp2D, silhouette: &Silhouette) -> Result<Contacts3
                 ),
             });
         }
-        points[i] = Vec3::new(q.x, q.y, rim.point.z);
+        depths[i] = rim.point.z;
+    }
+    contacts_at_depths(grasp, depths)
+}
+
+/// Contacts of `grasp` with the rim depths `z_i` of its three contacts (from a silhouette,
+/// or a depth camera), in finger order F1, F2, F3: points `(x_i, y_i, z_i)`, horizontal
+/// inward normals (the contour's) and horizontal unit directions from each finger axis
+/// toward the grasp centre; the grasp's centre and δ are kept.
+///
+/// # Errors
+/// As [`Contacts3D::with_grasp`] (a NaN or infinite depth is [`Error::NonFinite`]).
+pub fn contacts_at_depths(grasp: &Grasp2D, depths: [f64; 3]) -> Result<Contacts3D> {
+    let mut points = [Vec3::zeros(); 3];
+    let mut normals = [Vec3::zeros(); 3];
+    let mut directions = [Vec3::zeros(); 3];
+    for i in 0..3 {
+        let q = grasp.contacts[i];
+        points[i] = Vec3::new(q.x, q.y, depths[i]);
         let n = grasp.normals[i];
         normals[i] = Vec3::new(n.x, n.y, 0.0);
         let d = grasp.center - grasp.fingers[i];

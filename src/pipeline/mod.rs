@@ -18,7 +18,7 @@ mod image;
 pub mod rgbd_camera;
 
 pub use batch::{plan_2d_batch, plan_2d_batch_with_threads, plan_image_batch, plan_mask_batch};
-pub use contacts::{contacts_3d, MAX_CONTACT_OFFSET};
+pub use contacts::{contacts_3d, contacts_at_depths, MAX_CONTACT_OFFSET};
 pub use frame::plan_frame;
 pub use image::{plan_image, plan_mask};
 pub use rgbd_camera::{render_rgbd, RgbdImage, RgbdOptions};

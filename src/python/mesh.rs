@@ -875,6 +875,56 @@ pub fn contacts_3d_py(
     Ok(PyContacts3D { inner })
 }
 
+/// Three 3D contacts of a grasp at given rim depths (from a depth camera, say).
+///
+/// The lift of :func:`contacts_3d` with the depths given instead of read from a
+/// silhouette: points ``(x_i, y_i, z_i)`` with ``(x_i, y_i)`` the grasp's contacts,
+/// horizontal inward normals, horizontal directions from each finger toward the grasp
+/// centre; the grasp's centre and δ are kept.
+///
+/// Parameters
+/// ----------
+/// grasp : Grasp2D
+///     The grasp.
+/// depths : array_like, shape (3,)
+///     Rim depth z of the contacts F1, F2, F3 along Z_g, in the grasp's units.
+///
+/// Returns
+/// -------
+/// Contacts3D
+///     The contacts in the gripper frame.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Not three depths, or a NaN or infinite one.
+/// ContactError
+///     Degenerate contacts.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np, graspar_rs as gr
+/// >>> t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+/// >>> grasp = gr.plan_2d(gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)]), gr.Gripper(3.0, 0.5)).best
+/// >>> gr.contacts_at_depths(grasp, [0.1, 0.2, 0.3]).points[:, 2].tolist()
+/// [0.1, 0.2, 0.3]
+#[pyfunction]
+#[pyo3(name = "contacts_at_depths")]
+pub fn contacts_at_depths_py(
+    grasp: &PyGrasp2D,
+    depths: &Bound<'_, PyAny>,
+) -> PyResult<PyContacts3D> {
+    let (z, _) = super::convert::scalar_or_vector(depths, "depths")?;
+    let z: [f64; 3] = z.as_slice().try_into().map_err(|_| {
+        input_error(format!(
+            "depths: expected the 3 rim depths of the contacts F1, F2, F3, got {}",
+            z.len()
+        ))
+    })?;
+    let inner = crate::pipeline::contacts_at_depths(&grasp.inner, z)?;
+    Ok(PyContacts3D { inner })
+}
+
 fn mesh_out(py: Python<'_>, f: impl FnOnce() -> crate::Result<Mesh> + Send) -> PyResult<PyMesh> {
     Ok(PyMesh {
         inner: detach(py, f)?,
@@ -1144,6 +1194,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(silhouette_py, m)?)?;
     m.add_function(wrap_pyfunction!(check_rotation_py, m)?)?;
     m.add_function(wrap_pyfunction!(contacts_3d_py, m)?)?;
+    m.add_function(wrap_pyfunction!(contacts_at_depths_py, m)?)?;
     m.add_function(wrap_pyfunction!(shape_icosphere, m)?)?;
     m.add_function(wrap_pyfunction!(shape_ellipsoid, m)?)?;
     m.add_function(wrap_pyfunction!(shape_noisy_sphere, m)?)?;

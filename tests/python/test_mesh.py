@@ -330,3 +330,23 @@ def test_check_rotation_accepts_rotations_and_names_what_else_is_wrong():
     for bad in (np.eye(2), np.full((3, 3), np.nan), "x"):
         with pytest.raises(gr.InvalidInputError, match="rotation"):
             gr.check_rotation(bad)
+
+
+def test_contacts_at_the_silhouettes_depths_are_the_silhouettes_contacts():
+    mesh = shapes.rock(10.0, 300, seed=2)
+    for k in range(6):
+        r = Rotation.from_rotvec([0.3 * k, 0.5, -0.2 * k]).as_matrix()
+        view = gr.silhouette(mesh, r)
+        for grasp in gr.plan_2d(view.contour(), gr.Gripper(30.0, 0.5)).grasps[:3]:
+            want = gr.contacts_3d(grasp, view)
+            got = gr.contacts_at_depths(grasp, view.depth_at(grasp.contacts))
+            for name in ("points", "normals", "directions", "center"):
+                assert np.array_equal(getattr(got, name), getattr(want, name)), name
+            assert got.delta == want.delta
+            # the lift keeps the plane coordinates and puts the given depth under each
+            lifted = gr.contacts_at_depths(grasp, [1.0, 2.0, 3.0])
+            assert np.array_equal(lifted.points[:, :2], grasp.contacts) and lifted.points[:, 2].tolist() == [1.0, 2.0, 3.0]
+    with pytest.raises(gr.InvalidInputError, match="3 rim depths"):
+        gr.contacts_at_depths(grasp, [1.0, 2.0])
+    with pytest.raises(gr.InvalidInputError, match="non-finite"):
+        gr.contacts_at_depths(grasp, [1.0, np.nan, 2.0])

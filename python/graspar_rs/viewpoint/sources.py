@@ -21,6 +21,7 @@ from .._core import (
     Mesh,
     Silhouette,
     contacts_3d,
+    contacts_at_depths,
     silhouette,
 )
 from ..meshes import as_mesh  # any object with vertices and faces (a trimesh.Trimesh)
@@ -98,11 +99,7 @@ class Observation:
         z = np.asarray(self.depth(xy), dtype=float).reshape(-1)
         if z.shape != (3,) or not np.all(np.isfinite(z)):
             raise InvalidInputError(f"the depth function must give 3 finite depths for the 3 contacts, got {z!r}")
-        points = np.c_[xy, z]
-        normals = np.c_[np.asarray(grasp.normals), np.zeros(3)]
-        d = np.asarray(grasp.center)[None, :] - np.asarray(grasp.fingers)
-        directions = np.c_[d, np.zeros(3)]
-        return Contacts3D(points, normals, directions, center=np.asarray(grasp.center), delta=grasp.delta)
+        return contacts_at_depths(grasp, z)
 
 
 @runtime_checkable
