@@ -8,6 +8,10 @@ import numpy.typing as npt
 from typing_extensions import TypeAlias, final
 
 __version__: str
+#: default ``min_depth`` of the planner (relative to the contour's size)
+DEFAULT_MIN_DEPTH: float
+#: default ``flat_tolerance`` of the planner (relative to the contour's size)
+DEFAULT_FLAT_TOLERANCE: float
 # keep in step with the names the module adds (pyo3 builds __all__ from them)
 __all__ = [
     "ComputationError",
@@ -31,6 +35,8 @@ __all__ = [
     "Rejected",
     "Silhouette",
     "__version__",
+    "DEFAULT_FLAT_TOLERANCE",
+    "DEFAULT_MIN_DEPTH",
     "algorithm1",
     "check_rotation",
     "grey_levels",

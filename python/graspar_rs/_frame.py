@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from ._core import FramePlan, Gripper, objects_from_image
+from ._core import DEFAULT_MIN_DEPTH, FramePlan, Gripper, objects_from_image
 
 
-def plan_frame(image: Any, gripper: Gripper, *, min_depth: float = 1e-6, **options: Any) -> FramePlan:
+def plan_frame(image: Any, gripper: Gripper, *, min_depth: float = DEFAULT_MIN_DEPTH, **options: Any) -> FramePlan:
     """Every object of a grey, colour or bool image, each planned for ``gripper``.
 
     One bad object never stops the others: it carries the error of its fit or its plan.

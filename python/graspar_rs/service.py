@@ -33,7 +33,7 @@ from typing import Any, Dict, IO, Optional
 import numpy as np
 
 from . import __version__
-from ._core import CameraModel, Contour, Gripper, InvalidInputError, plan_2d
+from ._core import DEFAULT_MIN_DEPTH, CameraModel, Contour, Gripper, InvalidInputError, plan_2d
 from .poses import grasp_pose
 
 __all__ = ["PROTOCOL", "grasp_to_json", "handle", "handle_line", "serve"]
@@ -157,7 +157,7 @@ def _answer(req: Any) -> Dict[str, Any]:
     plan = plan_2d(
         contour,
         gripper,
-        min_depth=_number(opts, "min_depth", 1e-6),
+        min_depth=_number(opts, "min_depth", DEFAULT_MIN_DEPTH),
         flat_tolerance=_number(opts, "flat_tolerance", 1e-5),
     )
     max_grasps = req.get("max_grasps")

@@ -159,6 +159,12 @@ impl Plan2D {
     }
 }
 
+/// Default of [`PlanOptions::min_depth`] (and of every function that takes `min_depth`).
+pub const DEFAULT_MIN_DEPTH: f64 = 1e-6;
+
+/// Default of [`PlanOptions::flat_tolerance`].
+pub const DEFAULT_FLAT_TOLERANCE: f64 = 1e-5;
+
 /// Options of [`plan_2d_with`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -187,11 +193,11 @@ pub struct PlanOptions {
 impl Default for PlanOptions {
     fn default() -> Self {
         Self {
-            min_depth: 1e-6,
+            min_depth: DEFAULT_MIN_DEPTH,
             seed_planes: 32,
             turn_per_plane: 0.3,
             max_steps: 2_000_000,
-            flat_tolerance: 1e-5,
+            flat_tolerance: DEFAULT_FLAT_TOLERANCE,
         }
     }
 }

@@ -53,5 +53,12 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rotation::delta_gradient_py, m)?)?;
     mesh::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // the planner's defaults, for the Python functions that pass them on (the compiled
+    // signatures spell them out; tests/python/test_docstrings.py checks they agree)
+    m.add("DEFAULT_MIN_DEPTH", crate::grasp2d::DEFAULT_MIN_DEPTH)?;
+    m.add(
+        "DEFAULT_FLAT_TOLERANCE",
+        crate::grasp2d::DEFAULT_FLAT_TOLERANCE,
+    )?;
     Ok(())
 }

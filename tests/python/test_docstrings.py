@@ -67,8 +67,8 @@ def test_bindings_doc_comments_are_the_stub():
 
 def test_stub_lists_every_runtime_object():
     for name in _core.__all__:
-        if name == "__version__":
-            continue
+        if name == "__version__" or isinstance(getattr(_core, name), float):
+            continue  # plain values (the planner's defaults) carry no docstring
         assert name in STUB.objects, f"_core.{name} has no docstring in the stub"
         obj = getattr(_core, name)
         if inspect.isclass(obj) and not issubclass(obj, BaseException):
@@ -159,3 +159,20 @@ def test_python_docstring_has_the_numpydoc_sections(qualname):
     source = inspect.getsource(obj)
     if re.search(r"^\s+raise [A-Z]\w*\(", source, re.M):
         assert "Raises" in have, f"{qualname}: raises, but has no Raises section"
+
+
+def test_every_min_depth_and_flat_tolerance_default_is_the_planners():
+    # the compiled signatures spell the defaults out; the Python ones take the constants
+    import graspar_rs as gr
+    from graspar_rs.viewpoint import ViewpointLoop, attractive_region_map
+
+    seen = 0
+    for fn in (gr.plan_2d, gr.plan_2d_batch, gr.plan_image, gr.plan_image_batch, gr.Frame.plan, gr.plan_frame,
+               ViewpointLoop.__init__, attractive_region_map):
+        params = inspect.signature(fn).parameters
+        for name, want in (("min_depth", _core.DEFAULT_MIN_DEPTH), ("flat_tolerance", _core.DEFAULT_FLAT_TOLERANCE)):
+            if name in params:
+                assert params[name].default == want, f"{fn.__qualname__}({name}=...)"
+                seen += 1
+    assert seen >= 10
+    assert (_core.DEFAULT_MIN_DEPTH, _core.DEFAULT_FLAT_TOLERANCE) == (1e-6, 1e-5)

@@ -8,7 +8,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from .._core import Gripper, InvalidInputError
+from .._core import DEFAULT_MIN_DEPTH, Gripper, InvalidInputError
 from .adaptive import AdaptiveDescent
 from .fixed import FixedSchedule
 from .records import FailedView, LoopResult
@@ -132,7 +132,7 @@ class ViewpointLoop:
         tolerance: Optional[float] = None,
         direction: Optional[str] = None,
         closing: str = "direction",
-        min_depth: float = 1e-6,
+        min_depth: float = DEFAULT_MIN_DEPTH,
         certify_deg: float = 6.0,
         max_step_deg: Optional[float] = None,
         retries: int = 1,

@@ -10,7 +10,7 @@ from typing import Any, Callable, Dict, Optional, Union
 
 import numpy as np
 
-from .._core import GraspError, Gripper, InvalidInputError, Mesh, plan_2d, silhouette
+from .._core import DEFAULT_MIN_DEPTH, GraspError, Gripper, InvalidInputError, Mesh, plan_2d, silhouette
 from ..meshes import as_mesh  # any object with vertices and faces (a trimesh.Trimesh)
 from .rotations import camera_rotation
 
@@ -84,7 +84,7 @@ def attractive_region_map(
     polar_steps: int = 19,
     azimuth_steps: int = 36,
     progress: Union[bool, Callable[[int, int], None]] = False,
-    min_depth: float = 1e-6,
+    min_depth: float = DEFAULT_MIN_DEPTH,
 ) -> AttractiveRegionMap:
     """δ of the best feasible grasp for every camera position of a polar × azimuth grid.
 
