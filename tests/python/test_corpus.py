@@ -18,7 +18,7 @@ import graspar_rs as gr
 from oracles import largest_gap, polygon_area
 
 # The corpus may grow, never shrink: raise this when adding cases.
-CORPUS_CASES = 370
+CORPUS_CASES = 385
 
 CASES = []
 
@@ -780,6 +780,22 @@ cases(
     gr.InvalidInputError,
     lambda r: gr.silhouette(CUBE, r),
 )
+cases(
+    [
+        ("check_rotation NaN", np.full((3, 3), np.nan)),
+        ("check_rotation scaled", 2 * I3),
+        ("check_rotation reflection", np.diag([1.0, 1.0, -1.0])),
+        ("check_rotation (3,4)", np.zeros((3, 4))),
+        ("check_rotation strings", np.array([["a"] * 3] * 3)),
+        ("check_rotation nested lists", [[1, 0], [0, 1, 0], [0, 0, 1]]),
+    ],
+    gr.InvalidInputError,
+    lambda r: gr.check_rotation(r),
+)
+case("check_rotation of a turn", Valid(lambda m: np.array_equal(m, rot_z(0.3)) and m.dtype == np.float64))(
+    lambda: gr.check_rotation(rot_z(0.3))
+)
+case("check_rotation of integer identity", Valid(lambda m: np.array_equal(m, I3)))(lambda: gr.check_rotation(np.eye(3, dtype=int)))
 case("silhouette cuboid top", Valid(lambda s: s.area == pytest.approx(2.0) and s.pieces == 1))(lambda: gr.silhouette(CUBE, I3))
 case("silhouette rotation with 1e-12 error", Valid(lambda s: s.area == pytest.approx(2.0)))(
     lambda: gr.silhouette(CUBE, I3 + 1e-12 * np.ones((3, 3)))
@@ -989,6 +1005,22 @@ case("contacts_3d grasp on another silhouette", gr.ContactError)(
     lambda: gr.contacts_3d(planned(egg(c=(50.0, 50.0)))[1].grasps[0], SIL_E)
 )
 case("contacts_3d wrong types", TypeError)(lambda: gr.contacts_3d(SIL_E, PLAN_E.grasps[0]))
+case(
+    "contacts_at_depths at the silhouette's depths",
+    Valid(lambda c: np.array_equal(c.points, gr.contacts_3d(PLAN_E.grasps[0], SIL_E).points)),
+)(lambda: gr.contacts_at_depths(PLAN_E.grasps[0], SIL_E.depth_at(PLAN_E.grasps[0].contacts)))
+cases(
+    [
+        ("contacts_at_depths two depths", [0.0, 1.0]),
+        ("contacts_at_depths NaN", [0.0, np.nan, 1.0]),
+        ("contacts_at_depths inf", [0.0, np.inf, 1.0]),
+        ("contacts_at_depths strings", ["a", "b", "c"]),
+        ("contacts_at_depths (3, 1)", np.zeros((3, 1))),
+    ],
+    gr.InvalidInputError,
+    lambda z: gr.contacts_at_depths(PLAN_E.grasps[0], z),
+)
+case("contacts_at_depths wrong types", TypeError)(lambda: gr.contacts_at_depths(SIL_E, [0.0, 0.0, 0.0]))
 
 
 # ---------------------------------------------------------------- the runner

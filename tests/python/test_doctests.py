@@ -40,7 +40,7 @@ def test_docstring_examples(name):
     assert failed == 0
 
 
-@pytest.mark.parametrize("name", sorted(n for n in _core.__all__ if n != "__version__"))
+@pytest.mark.parametrize("name", sorted(n for n in _core.__all__ if n != "__version__" and not isinstance(getattr(_core, n), float)))
 def test_compiled_docstring_examples(name):
     # the compiled objects' __module__ is not _core, so doctest.testmod(_core) would skip
     # them: run each object's examples (and its methods') directly
