@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, reject, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
 import graspar_rs as gr
@@ -115,10 +115,48 @@ def test_escape_test_matches_the_half_plane_definition(angles):
 
 
 def union_of_projection(v, f, r):
+    """The union of the projected triangles, checked: every triangle must lie inside it.
+    GEOS's one-shot union of many overlapping slivers can drop a piece (seen: a whole
+    triangle's worth of area, with a RuntimeWarning); then the union is folded one triangle
+    at a time, and an example whose union no method gets right is rejected, not judged."""
     p = (v @ r.T)[f][:, :, :2]
     u, w = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
     area = 0.5 * np.abs(u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0])
-    return shapely.union_all(shapely.polygons(p[area > 1e-14]))
+    tris = list(shapely.polygons(p[area > 1e-14]))
+
+    def holds_all(union):
+        return all(t.difference(union).area <= 1e-9 * max(t.area, 1e-300) + 1e-15 for t in tris)
+
+    union = shapely.union_all(tris)
+    if holds_all(union):
+        return union
+    folded = tris[0]
+    for t in tris[1:]:
+        folded = folded.union(t)
+    if holds_all(folded):
+        return folded
+    reject()
+
+
+def test_silhouette_where_the_one_shot_union_drops_a_triangle():
+    # seed 33406: GEOS's union_all of these projected triangles loses the wedge of face
+    # (1, 7, 5) at vertex 7 (area 1.00247 instead of 1.05547); the silhouette was right.
+    # The oracle here is the union folded one triangle at a time, checked to hold every one.
+    seed, nv, nf = 33406, 8, 14
+    rng = np.random.default_rng(seed)
+    v = rng.uniform(-1, 1, (nv, 3))
+    f = rng.integers(0, nv, (nf, 3))
+    f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
+    r = Rotation.random(random_state=seed).as_matrix()
+    p = (v @ r.T)[f][:, :, :2]
+    tris = [shapely.Polygon(t) for t in p]
+    folded = tris[0]
+    for t in tris[1:]:
+        folded = folded.union(t)
+    assert all(t.difference(folded).area < 1e-12 for t in tris)
+    assert folded.geom_type == "Polygon"
+    sil = gr.silhouette(gr.Mesh(v, f), r)
+    assert sil.area == pytest.approx(shapely.Polygon(folded.exterior).area, rel=1e-9)
 
 
 @settings(max_examples=25, **SETTINGS)
@@ -184,6 +222,8 @@ def test_silhouette_of_a_rock_is_its_projection(seed):
     r = Rotation.random(random_state=seed).as_matrix()
     sil = gr.silhouette(mesh, r)
     u = union_of_projection(mesh.vertices, mesh.faces, r)
+    if u.geom_type == "MultiPolygon":  # the folded union can leave rounding crumbs apart
+        u = max(u.geoms, key=lambda g: g.area)
     assert sil.area == pytest.approx(shapely.Polygon(u.exterior).area, rel=1e-9)
     # determinism
     again = gr.silhouette(mesh, r.copy())
