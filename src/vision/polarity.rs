@@ -27,12 +27,14 @@ fn cross(o: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
     (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
 }
 
-/// Area of the convex hull of `pts` (Andrew's monotone chain; the points are sorted here).
-pub(crate) fn hull_area(mut pts: Vec<(f64, f64)>) -> f64 {
+/// The convex hull of `pts`, counter-clockwise in `(x, y)` without collinear vertices
+/// (Andrew's monotone chain; the points are sorted here). Fewer than three distinct points
+/// come back as they are.
+pub(crate) fn convex_hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     pts.dedup();
     if pts.len() < 3 {
-        return 0.0;
+        return pts;
     }
     let mut hull: Vec<(f64, f64)> = Vec::with_capacity(pts.len() + 1);
     for pass in 0..2 {
@@ -52,14 +54,27 @@ pub(crate) fn hull_area(mut pts: Vec<(f64, f64)>) -> f64 {
         }
     }
     hull.pop();
-    let n = hull.len();
+    hull
+}
+
+/// Area of a simple polygon (0 for fewer than three vertices).
+pub(crate) fn polygon_area(p: &[(f64, f64)]) -> f64 {
+    let n = p.len();
+    if n < 3 {
+        return 0.0;
+    }
     0.5 * (0..n)
         .map(|i| {
-            let (a, b) = (hull[i], hull[(i + 1) % n]);
+            let (a, b) = (p[i], p[(i + 1) % n]);
             a.0 * b.1 - a.1 * b.0
         })
         .sum::<f64>()
         .abs()
+}
+
+/// Area of the convex hull of `pts`.
+pub(crate) fn hull_area(pts: Vec<(f64, f64)>) -> f64 {
+    polygon_area(&convex_hull(pts))
 }
 
 /// Pixel count over the area of the convex hull of the component's pixel squares.
