@@ -421,3 +421,95 @@ fn single_object_functions_skip_a_rejected_largest_region() {
     let e = Contour::from_mask(&ImageView::new(&mask, h, w).unwrap(), &opts()).unwrap_err();
     assert!(e.to_string().contains("touches the image border"), "{e}");
 }
+
+/// Clears the pixels of `mask` within `half_width` of the segment `a`–`b` (pixel
+/// coordinates, x the column).
+fn carve(mask: &mut [u8], w: usize, a: [f64; 2], b: [f64; 2], half_width: f64) {
+    let h = mask.len() / w;
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    for r in 0..h {
+        for c in 0..w {
+            let (px, py) = (c as f64 - a[0], r as f64 - a[1]);
+            let t = if len2 > 0.0 {
+                ((px * dx + py * dy) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            if (px - t * dx).hypot(py - t * dy) <= half_width {
+                mask[r * w + c] = 0;
+            }
+        }
+    }
+}
+
+/// Dark marks on the lump `l` of `mask`: `spots` round spots 1.6 to 4.4 px across and,
+/// with `crack`, a crack 1 px wide running in from the rim, 0.3 to 0.9 of the radius deep.
+fn engrave(mask: &mut [u8], w: usize, l: &Lump, spots: usize, crack: bool, rng: &mut ChaCha8Rng) {
+    for _ in 0..spots {
+        let rho = l.radius * rng.random_range(0.0..0.85);
+        let phi: f64 = rng.random_range(0.0..TAU);
+        let p = [l.centre[0] + rho * phi.cos(), l.centre[1] + rho * phi.sin()];
+        carve(mask, w, p, p, rng.random_range(0.8..2.2));
+    }
+    if crack {
+        let phi: f64 = rng.random_range(0.0..TAU);
+        let a = [
+            l.centre[0] + 1.1 * l.radius * phi.cos(),
+            l.centre[1] + 1.1 * l.radius * phi.sin(),
+        ];
+        // inward, up to 0.4 rad off the radius
+        let turn = phi + std::f64::consts::PI + rng.random_range(-0.4..0.4);
+        let length = l.radius * rng.random_range(0.4..1.0);
+        let b = [a[0] + length * turn.cos(), a[1] + length * turn.sin()];
+        carve(mask, w, a, b, 0.6);
+    }
+}
+
+#[test]
+fn engraved_coins_with_cracks_are_one_object_each_and_touching_ones_two() {
+    // coins whose threshold leaves dark spots (an engraving) and a crack running in from the
+    // rim: the watershed sees maxima between the spots and a notch; none of it is a neck
+    let mut rng = ChaCha8Rng::seed_from_u64(14);
+    let (h, w) = (330, 560);
+    let mut coins = Vec::new();
+    for i in 0..2 {
+        for j in 0..4 {
+            let r = rng.random_range(26.0..32.0);
+            coins.push(Lump::disc(
+                [75.0 + 130.0 * j as f64, 80.0 + 150.0 * i as f64],
+                r,
+            ));
+        }
+    }
+    // and a touching pair with a few dark spots
+    let pair = [
+        Lump::disc([210.0, 165.0], 24.0),
+        Lump::disc([255.6, 165.0], 24.0),
+    ];
+    let all: Vec<Lump> = coins.iter().chain(&pair).cloned().collect();
+    let cov = coverage(&all, h, w);
+    let mut mask: Vec<u8> = cov.iter().map(|&c| (c >= 0.5) as u8).collect();
+    for l in &coins {
+        engrave(&mut mask, w, l, 14, true, &mut rng);
+    }
+    for l in &pair {
+        engrave(&mut mask, w, l, 5, false, &mut rng);
+    }
+    let f = objects_from_mask(&ImageView::new(&mask, h, w).unwrap(), &opts()).unwrap();
+    assert_eq!(f.objects.len(), all.len(), "{:?}", f.rejected);
+    for l in &all {
+        let (_, d) = nearest(&f, l.centre);
+        assert!(
+            d < 0.3 * l.radius,
+            "coin at {:?}: nearest object {d} px off",
+            l.centre
+        );
+    }
+    assert!(f
+        .rejected
+        .iter()
+        .all(|r| matches!(r.reason, Rejection::TooSmall { .. })));
+    // only the pair was split
+    assert_eq!(f.objects.iter().filter(|o| o.split).count(), 2);
+}

@@ -41,6 +41,7 @@ mod components;
 mod frame;
 mod labels;
 mod marching;
+mod merge;
 mod polarity;
 mod threshold;
 mod watershed;

@@ -1,5 +1,6 @@
 //! Touching objects separated: a watershed on the Euclidean distance transform of one
-//! component, its markers chosen by persistence.
+//! component, its markers chosen by persistence, then the pieces that are one object merged
+//! again.
 //!
 //! Two touching lumps form one component with a *neck*: the distance from a pixel to the
 //! nearest background pixel has one peak per lump (its inscribed radius) and a saddle at the
@@ -12,10 +13,19 @@
 //! marker-controlled watershed of `−distance` whose markers are the persistent maxima, in
 //! one pass.
 //!
+//! Holes of the component count as background: the gaps between the lumps of a pile are
+//! holes, and the necks inside a pile run between them. Holes of one or two pixels do not
+//! ([`NOISE_HOLE`]): those are noise of the threshold. The dark spots and cracks of a textured
+//! object (a coin's engraving) are holes too, and raise peaks and saddles of their own: the
+//! pieces that are one object are merged again by convexity ([`super::merge`]), and each
+//! resulting group that has holes is cut once more with its holes filled — a spot near a
+//! lump's centre moves its peak and the cut with it, and holes inside what was found to be
+//! one object are not gaps between lumps.
+//!
 //! Written here rather than taken from a crate: `imageproc` has distance transforms but no
 //! watershed, and no maintained Rust crate offers a watershed on a component's own pixels.
 
-use super::components::{components, Component, Run};
+use super::components::{components, Component};
 
 /// Exact squared Euclidean distance transform of one line (Felzenszwalb and Huttenlocher):
 /// `f` holds 0 on background and a large value elsewhere; `out[i] = min_j f[j] + (i − j)²`.
@@ -97,6 +107,10 @@ const MIN_PEAK: f64 = 2.0;
 /// ripples of the distance between a lump's rim and its holes (a coin's engraving, a dark
 /// spot on a stone) stay with the lump.
 const PEAK_RATIO: f64 = 0.5;
+/// Holes of at most this many pixels are not background to the watershed: specks left by
+/// the threshold inside an object. The gaps where touching lumps meet are larger unless the
+/// lumps are only a few pixels across.
+const NOISE_HOLE: usize = 2;
 
 /// Splits `comp` at its necks (see the module docs). Returns `None` when it is one lump.
 /// Each returned piece is 8-connected; a split can leave slivers, which come back as small
@@ -122,9 +136,100 @@ pub(crate) fn split(
         let e = run.end as usize - c0 + 1;
         inside[r * w + s..r * w + e].fill(true);
     }
-    let d2 = squared_distance(&inside, h, w);
+    // a hole of a pixel or two is noise of the threshold, not a gap between lumps
+    let domain = super::merge::fill_small_holes(&inside, h, w, NOISE_HOLE);
+    let mut out = cut(&inside, &domain, h, w, ratio, true)?;
+    for c in &mut out {
+        unpad(c, r0, c0);
+        c.touches_border = c.runs.iter().any(|run| {
+            run.row == 0
+                || run.row as usize + 1 == height
+                || run.start == 0
+                || run.end as usize == width
+        });
+    }
+    out.sort_by_key(|c| std::cmp::Reverse(c.area));
+    Some(out)
+}
+
+/// The pieces of the region `own` of an `h × w` grid whose rim is outside it (in grid
+/// coordinates), or `None` when it is one lump: the watershed of the distance transform of
+/// `domain` (`own` and some of its holes), its pieces that are one object merged
+/// ([`super::merge`]); with `again`, each group that has holes and is not nearly convex is
+/// cut once more with its holes filled (see the module docs).
+fn cut(
+    own: &[bool],
+    domain: &[bool],
+    h: usize,
+    w: usize,
+    ratio: f64,
+    again: bool,
+) -> Option<Vec<Component>> {
+    // the first pass's pieces (one: the whole region, when it has one basin)
+    let pieces = match watershed(domain, own, h, w, ratio) {
+        Some(pieces) => pieces,
+        None if again => {
+            let mask: Vec<u8> = own.iter().map(|&b| b as u8).collect();
+            components(&mask, h, w).0
+        }
+        None => return None,
+    };
+    let mut piece_of = vec![u32::MAX; h * w];
+    for (id, c) in pieces.iter().enumerate() {
+        for run in &c.runs {
+            let r = run.row as usize * w;
+            piece_of[r + run.start as usize..r + run.end as usize].fill(id as u32);
+        }
+    }
+    let groups = super::merge::merge(pieces, &piece_of, own, h, w);
+    if !again {
+        return (groups.len() >= 2).then_some(groups);
+    }
+    let mut out = Vec::with_capacity(groups.len());
+    for g in groups {
+        if super::polarity::outline_solidity(&g) >= CONVEX {
+            out.push(g);
+            continue;
+        }
+        // the group alone, in a grid of its own box and a rim
+        let [gr0, gc0, gr1, gc1] = g.bbox;
+        let (gh, gw) = (gr1 - gr0 + 2, gc1 - gc0 + 2);
+        let mut sub = vec![false; gh * gw];
+        for run in &g.runs {
+            let r = (run.row as usize - gr0 + 1) * gw;
+            sub[r + run.start as usize - gc0 + 1..r + run.end as usize - gc0 + 1].fill(true);
+        }
+        let filled = super::merge::fill_holes(&sub, gh, gw);
+        let parts = if filled.iter().filter(|&&f| f).count() > g.area {
+            cut(&sub, &filled, gh, gw, ratio, false)
+        } else {
+            None
+        };
+        match parts {
+            Some(parts) => out.extend(parts.into_iter().map(|mut c| {
+                unpad(&mut c, gr0, gc0);
+                c
+            })),
+            None => out.push(g),
+        }
+    }
+    (out.len() >= 2).then_some(out)
+}
+
+/// The watershed's pieces: `domain` is flooded from the maxima of its distance transform
+/// down, merging basins whose neck is not clearly narrower than their lumps (see the
+/// module docs); the pieces are the 8-connected parts of each basin's pixels of `own` (a
+/// subset of `domain`), in grid coordinates. `None` when there is one basin.
+fn watershed(
+    domain: &[bool],
+    own: &[bool],
+    h: usize,
+    w: usize,
+    ratio: f64,
+) -> Option<Vec<Component>> {
+    let d2 = squared_distance(domain, h, w);
     // squared distances are integers: a counting sort, highest first, raster order on ties
-    let max = inside
+    let max = domain
         .iter()
         .zip(&d2)
         .filter(|(&i, _)| i)
@@ -133,7 +238,7 @@ pub(crate) fn split(
         .unwrap_or(0);
     let mut start = vec![0usize; max + 2];
     for (i, &d) in d2.iter().enumerate() {
-        if inside[i] {
+        if domain[i] {
             start[max - d as usize + 1] += 1;
         }
     }
@@ -142,7 +247,7 @@ pub(crate) fn split(
     }
     let mut order = vec![0u32; start[max + 1]];
     for (i, &d) in d2.iter().enumerate() {
-        if inside[i] {
+        if domain[i] {
             let slot = &mut start[max - d as usize];
             order[*slot] = i as u32;
             *slot += 1;
@@ -166,7 +271,7 @@ pub(crate) fn split(
         // pixels of one level do not pass a label along the level set
         let mut up: Option<(f64, u32)> = None;
         for o in offsets {
-            // inside pixels are never on the padding ring, so p + o is in the grid
+            // domain pixels are never on the rim, so p + o is in the grid
             let q = (p as isize + o) as usize;
             let l = label[q];
             if l != NONE {
@@ -222,40 +327,69 @@ pub(crate) fn split(
     if basins < 2 {
         return None;
     }
-    let mut pieces = Vec::new();
-    let mut sub = vec![0u8; h * w];
-    for b in 0..basins {
-        for i in 0..h * w {
-            let l = label[i];
-            sub[i] = (l != NONE && basin_of_root[find(&mut parent, l) as usize] == b) as u8;
-        }
-        let (comps, _) = components(&sub, h, w);
-        for mut c in comps {
-            // back to image coordinates (the padding is one pixel)
-            for run in &mut c.runs {
-                *run = Run {
-                    row: run.row + r0 as u32 - 1,
-                    start: run.start + c0 as u32 - 1,
-                    end: run.end + c0 as u32 - 1,
-                };
-            }
-            c.bbox = [
-                c.bbox[0] + r0 - 1,
-                c.bbox[1] + c0 - 1,
-                c.bbox[2] + r0 - 1,
-                c.bbox[3] + c0 - 1,
+    // the basins' 8-connected pieces, each basin rasterised over its own box only
+    let mut basin = vec![NONE; h * w];
+    let mut boxes = vec![[usize::MAX, usize::MAX, 0, 0]; basins as usize];
+    for i in 0..h * w {
+        let l = label[i];
+        if l != NONE && own[i] {
+            let b = basin_of_root[find(&mut parent, l) as usize];
+            basin[i] = b;
+            let (r, c) = (i / w, i % w);
+            let bx = &mut boxes[b as usize];
+            *bx = [
+                bx[0].min(r),
+                bx[1].min(c),
+                bx[2].max(r + 1),
+                bx[3].max(c + 1),
             ];
-            c.touches_border = c.runs.iter().any(|run| {
-                run.row == 0
-                    || run.row as usize + 1 == height
-                    || run.start == 0
-                    || run.end as usize == width
-            });
+        }
+    }
+    let mut pieces: Vec<Component> = Vec::new();
+    let mut sub: Vec<u8> = Vec::new();
+    for (b, &[br0, bc0, br1, bc1]) in boxes.iter().enumerate() {
+        if br1 <= br0 {
+            continue;
+        }
+        let (bh, bw) = (br1 - br0, bc1 - bc0);
+        sub.clear();
+        sub.extend(
+            (0..bh * bw).map(|k| (basin[(br0 + k / bw) * w + bc0 + k % bw] == b as u32) as u8),
+        );
+        let (comps, _) = components(&sub, bh, bw);
+        for mut c in comps {
+            shift(&mut c, br0, bc0);
             pieces.push(c);
         }
     }
-    pieces.sort_by_key(|c| std::cmp::Reverse(c.area));
     Some(pieces)
+}
+
+/// From a grid with a one-pixel rim whose first pixel inside the rim is `(r0, c0)` of the
+/// enclosing grid, to the enclosing grid's coordinates (pieces never lie on the rim).
+fn unpad(c: &mut Component, r0: usize, c0: usize) {
+    shift(c, r0, c0);
+    for run in &mut c.runs {
+        run.row -= 1;
+        run.start -= 1;
+        run.end -= 1;
+    }
+    c.bbox = [c.bbox[0] - 1, c.bbox[1] - 1, c.bbox[2] - 1, c.bbox[3] - 1];
+}
+
+/// Moves `c` down `dr` rows and right `dc` columns.
+fn shift(c: &mut Component, dr: usize, dc: usize) {
+    for run in &mut c.runs {
+        run.row += dr as u32;
+        run.start += dc as u32;
+        run.end += dc as u32;
+    }
+    c.bbox = [
+        c.bbox[0] + dr,
+        c.bbox[1] + dc,
+        c.bbox[2] + dr,
+        c.bbox[3] + dc,
+    ];
 }
 
 #[cfg(test)]
