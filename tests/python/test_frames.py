@@ -76,9 +76,12 @@ def test_every_coin_of_the_photograph_is_accounted_for(coins):
             assert mine or rejected, f"{kw}: coin at {p.centroid} neither found nor rejected"
             for r in rejected:
                 assert r.reason in ("touches_border", "merged_with_background") and r.message
-        # touching coins are split, but a coin's engravings (holes in the thresholded coin)
-        # do not split it: most coins are one object each
-        assert sum(len(mine) == 1 for _, mine, _ in accounted(frame, labels, ref)) >= 21, kw
+        # a coin's engravings (the spots, cracks and notches the threshold leaves) never cut
+        # it into pieces: every coin is one object (under one threshold, the coin in the lit
+        # corner is split off the background it merges with)
+        for p, mine, _ in accounted(frame, labels, ref):
+            assert len(mine) == 1, f"{kw}: coin at {p.centroid}: {len(mine)} objects"
+        assert len(frame) == len(ref), kw
         # every object of the frame lies on a coin (no crevice or shadow taken for one)
         for o in frame.objects:
             cx, cy = object_centre(o)
