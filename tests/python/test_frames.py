@@ -100,6 +100,30 @@ def test_every_coin_of_the_photograph_is_accounted_for(coins):
     assert sum(p is not None and p.best is not None for p in plan.plans) >= 20
 
 
+def test_two_real_coins_touching_are_cut_at_their_neck(coins):
+    # each coin of the photograph as the threshold leaves it (its engraving's spots and
+    # cracks), against its mirror image: two objects, one on each side of the mirror, each
+    # with half of the pair's pixels (the pair is symmetric)
+    img, labels, ref = coins
+    t = gr.objects_from_image(img).threshold
+    for p in ref:
+        r0, c0, r1, c1 = p.bbox
+        m = (labels[r0:r1, c0:c1] == p.label) & (img[r0:r1, c0:c1] >= t)
+        h, w = m.shape
+        for q in (0.9, 0.95):
+            off = int(round(q * w))
+            pair = np.zeros((h + 10, off + w + 10), bool)
+            pair[5:5 + h, 5:5 + w] |= m
+            pair[5:5 + h, 5 + off:5 + off + w] |= m[:, ::-1]
+            assert ndi.label(pair, structure=np.ones((3, 3)))[1] == 1
+            frame = gr.objects_from_mask(pair)
+            assert len(frame) == 2, f"coin at {p.centroid}, offset {q}: {len(frame)} objects"
+            mirror = 5 + 0.5 * (off + w) - 0.5
+            assert sorted(object_centre(o)[0] < mirror for o in frame.objects) == [False, True]
+            for o in frame.objects:
+                assert abs(o.pixel_area / (0.5 * pair.sum()) - 1) < 0.08
+
+
 def test_a_synthetic_pile_of_touching_discs_splits_into_one_object_per_disc():
     h, w, r = 260, 300, 20.0
     centres = []
