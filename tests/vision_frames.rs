@@ -211,6 +211,44 @@ fn a_pile_of_touching_discs_splits_into_one_object_per_disc() {
 }
 
 #[test]
+fn specks_inside_a_pile_of_touching_discs_do_not_move_the_cuts() {
+    // the pile of the test above, with 2 % of its pixels dropped at random (threshold noise):
+    // the specks are not gaps between discs
+    let (h, w) = (300, 300);
+    let r = 22.0;
+    let mut discs = Vec::new();
+    for i in 0..5 {
+        for j in 0..5 {
+            let x = 60.0 + j as f64 * 2.0 * r * 0.95 + if i % 2 == 1 { r * 0.95 } else { 0.0 };
+            let y = 60.0 + i as f64 * 2.0 * r * 0.95 * 0.866;
+            discs.push(Lump::disc([x, y], r));
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let cov = coverage(&discs, h, w);
+    let mask: Vec<u8> = cov
+        .iter()
+        .map(|&c| (c >= 0.5 && !rng.random_bool(0.02)) as u8)
+        .collect();
+    let f = objects_from_mask(&ImageView::new(&mask, h, w).unwrap(), &opts()).unwrap();
+    assert_eq!(f.objects.len(), discs.len());
+    for d in &discs {
+        let (o, dist) = nearest(&f, d.centre);
+        assert!(
+            dist < 3.0,
+            "disc at {:?}: nearest object {dist} px off",
+            d.centre
+        );
+        assert!(
+            (o.area - d.area()).abs() / d.area() < 0.08,
+            "{} vs {}",
+            o.area,
+            d.area()
+        );
+    }
+}
+
+#[test]
 fn a_dense_pile_covering_the_border_keeps_the_stones_bright() {
     // bright stones cover the whole frame, dark crevices between them
     let mut rng = ChaCha8Rng::seed_from_u64(9);
