@@ -76,9 +76,12 @@ def test_every_coin_of_the_photograph_is_accounted_for(coins):
             assert mine or rejected, f"{kw}: coin at {p.centroid} neither found nor rejected"
             for r in rejected:
                 assert r.reason in ("touches_border", "merged_with_background") and r.message
-        # touching coins are split, but a coin's engravings (holes in the thresholded coin)
-        # do not split it: most coins are one object each
-        assert sum(len(mine) == 1 for _, mine, _ in accounted(frame, labels, ref)) >= 21, kw
+        # a coin's engravings (the spots, cracks and notches the threshold leaves) never cut
+        # it into pieces: every coin is one object (under one threshold, the coin in the lit
+        # corner is split off the background it merges with)
+        for p, mine, _ in accounted(frame, labels, ref):
+            assert len(mine) == 1, f"{kw}: coin at {p.centroid}: {len(mine)} objects"
+        assert len(frame) == len(ref), kw
         # every object of the frame lies on a coin (no crevice or shadow taken for one)
         for o in frame.objects:
             cx, cy = object_centre(o)
@@ -95,6 +98,30 @@ def test_every_coin_of_the_photograph_is_accounted_for(coins):
     plan = frame.plan(gr.Gripper(60.0, 3.0, 1.5))
     assert len(plan) == 24 and all(e is None for e in plan.errors)
     assert sum(p is not None and p.best is not None for p in plan.plans) >= 20
+
+
+def test_two_real_coins_touching_are_cut_at_their_neck(coins):
+    # each coin of the photograph as the threshold leaves it (its engraving's spots and
+    # cracks), against its mirror image: two objects, one on each side of the mirror, each
+    # with half of the pair's pixels (the pair is symmetric)
+    img, labels, ref = coins
+    t = gr.objects_from_image(img).threshold
+    for p in ref:
+        r0, c0, r1, c1 = p.bbox
+        m = (labels[r0:r1, c0:c1] == p.label) & (img[r0:r1, c0:c1] >= t)
+        h, w = m.shape
+        for q in (0.9, 0.95):
+            off = int(round(q * w))
+            pair = np.zeros((h + 10, off + w + 10), bool)
+            pair[5:5 + h, 5:5 + w] |= m
+            pair[5:5 + h, 5 + off:5 + off + w] |= m[:, ::-1]
+            assert ndi.label(pair, structure=np.ones((3, 3)))[1] == 1
+            frame = gr.objects_from_mask(pair)
+            assert len(frame) == 2, f"coin at {p.centroid}, offset {q}: {len(frame)} objects"
+            mirror = 5 + 0.5 * (off + w) - 0.5
+            assert sorted(object_centre(o)[0] < mirror for o in frame.objects) == [False, True]
+            for o in frame.objects:
+                assert abs(o.pixel_area / (0.5 * pair.sum()) - 1) < 0.08
 
 
 def test_a_synthetic_pile_of_touching_discs_splits_into_one_object_per_disc():
