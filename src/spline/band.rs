@@ -1,4 +1,4 @@
-//! The linear solver of the fit: a Cholesky factorisation of a symmetric positive definite
+//! The linear solver of the fit: an `L D Lᵀ` factorisation of a symmetric positive definite
 //! matrix with a *cyclic* band (semi-bandwidth 3). No general sparse solver fits this shape
 //! without overhead: band rows stay banded, only the last three rows fill in, so the cost is
 //! `O(M)` in time and memory.
@@ -36,116 +36,130 @@ impl CyclicBand {
         }
     }
 
-    /// Solves `A X = B` for two right-hand sides by a Cholesky factorisation that keeps the
-    /// band rows banded and fills only the last `BAND` rows.
+    /// Solves `A X = B` for two right-hand sides by an `L D Lᵀ` factorisation (`L` unit
+    /// lower triangular) that keeps the band rows banded and fills only the last `BAND` rows.
+    ///
+    /// `L D Lᵀ` rather than Cholesky: no square root, one division per row (the reciprocal
+    /// of the pivot) and none in the substitutions, so the long dependency chains of the
+    /// factorisation and the substitutions run on multiplications.
     pub(super) fn solve(&self, rhs: &mut [[f64; 2]]) -> Result<()> {
+        const P: usize = BAND; // leading zero rows of the padded arrays below
         let m = self.m;
         let nb = m - BAND; // first border row
         let not_pd = || Error::numerical("spline fit", "normal matrix is not positive definite");
-        // lband[i][k] = L[i][i - BAND + k], k = 0..=BAND (zero where the column is negative)
-        let mut lband = vec![[0.0f64; BAND + 1]; nb];
-        for i in 0..nb {
-            for k in 0..BAND {
-                // column j = i - BAND + k
-                if i + k < BAND {
-                    continue;
-                }
-                let j = i + k - BAND;
-                let mut s = self.upper[j][BAND - k];
-                // sum over columns c in [i - BAND, j - 1] ∩ [j - BAND, j - 1], c >= 0
-                for kk in 0..k {
-                    if i + kk < BAND {
-                        continue;
-                    }
-                    let c = i + kk - BAND;
-                    // L[i][c] = lband[i][kk]; L[j][c] = lband[j][c + BAND - j]
-                    s -= lband[i][kk] * lband[j][c + BAND - j];
-                }
-                lband[i][k] = s / lband[j][BAND];
-            }
-            let mut d = self.upper[i][0];
-            for k in 0..BAND {
-                d -= lband[i][k] * lband[i][k];
-            }
-            if !(d > 0.0) || !d.is_finite() {
-                return Err(not_pd());
-            }
-            lband[i][BAND] = d.sqrt();
-        }
-        // border rows: L[nb + r][j] dense
-        let mut border = vec![0.0f64; BAND * m];
-        for r in 0..BAND {
-            let i = nb + r;
-            for j in 0..=i {
-                let mut s = self.get_lower(i, j);
-                if j < nb {
-                    let k0 = j.saturating_sub(BAND);
-                    for c in k0..j {
-                        s -= border[r * m + c] * lband[j][c + BAND - j];
-                    }
-                    border[r * m + j] = s / lband[j][BAND];
-                } else {
-                    let rj = j - nb;
-                    let (row_r, row_j) = (&border[r * m..r * m + j], &border[rj * m..rj * m + j]);
-                    s -= row_r.iter().zip(row_j).map(|(a, b)| a * b).sum::<f64>();
-                    if j == i {
-                        if !(s > 0.0) || !s.is_finite() {
-                            return Err(not_pd());
-                        }
-                        border[r * m + j] = s.sqrt();
-                    } else {
-                        border[r * m + j] = s / border[rj * m + j];
-                    }
-                }
-            }
-        }
-        // forward: L y = b
-        for i in 0..nb {
-            let mut s = rhs[i];
-            for k in 0..BAND {
-                if i + k < BAND {
-                    continue;
-                }
-                let c = i + k - BAND;
-                s[0] -= lband[i][k] * rhs[c][0];
-                s[1] -= lband[i][k] * rhs[c][1];
-            }
-            let d = lband[i][BAND];
-            rhs[i] = [s[0] / d, s[1] / d];
-        }
-        for r in 0..BAND {
-            let i = nb + r;
-            let mut s = rhs[i];
-            for c in 0..i {
-                let l = border[r * m + c];
-                s[0] -= l * rhs[c][0];
-                s[1] -= l * rhs[c][1];
-            }
-            let d = border[r * m + i];
-            rhs[i] = [s[0] / d, s[1] / d];
-        }
-        // backward: L^T x = y
-        for i in (0..m).rev() {
-            let mut s = rhs[i];
-            if i < nb {
-                for k in (i + 1)..=(i + BAND).min(nb - 1) {
-                    let l = lband[k][i + BAND - k];
-                    s[0] -= l * rhs[k][0];
-                    s[1] -= l * rhs[k][1];
-                }
-            }
-            for k in nb.max(i + 1)..m {
-                let l = border[(k - nb) * m + i];
-                s[0] -= l * rhs[k][0];
-                s[1] -= l * rhs[k][1];
-            }
-            let d = if i < nb {
-                lband[i][BAND]
+        let pivot = |d: f64| {
+            if d > 0.0 && d.is_finite() {
+                Ok(1.0 / d)
             } else {
-                border[(i - nb) * m + i]
-            };
-            rhs[i] = [s[0] / d, s[1] / d];
+                Err(not_pd())
+            }
+        };
+        let up = &self.upper;
+        // Padded by P leading zeros, so rows near the start need no special case:
+        // lb[P + i][k] = L[i][i − BAND + k] (k = 0..BAND) for the band rows i < nb,
+        // inv_d[P + i] = 1 / D[i].
+        let mut lb = vec![[0.0f64; BAND]; nb + P];
+        let mut inv_d = vec![0.0f64; m + P];
+        for i in 0..nb {
+            let q = P + i;
+            // A[i][i − 3 .. i − 1], zero for negative columns
+            let a0 = if i >= 3 { up[i - 3][3] } else { 0.0 };
+            let a1 = if i >= 2 { up[i - 2][2] } else { 0.0 };
+            let a2 = if i >= 1 { up[i - 1][1] } else { 0.0 };
+            // s_k = L[i][j] D[j] for column j = i − 3 + k
+            let s0 = a0;
+            let s1 = a1 - s0 * lb[q - 2][2];
+            let s2 = a2 - s0 * lb[q - 1][1] - s1 * lb[q - 1][2];
+            let row = [s0 * inv_d[q - 3], s1 * inv_d[q - 2], s2 * inv_d[q - 1]];
+            let d = up[i][0] - s0 * row[0] - s1 * row[1] - s2 * row[2];
+            lb[q] = row;
+            inv_d[q] = pivot(d)?;
         }
+        // Border rows nb + r, dense: bl[j][r] = L[nb + r][j] and sc[P + j][r] = L[nb + r][j] D[j].
+        // Against the band columns j < nb the three rows are independent: filled side by side.
+        let mut bl = vec![[0.0f64; BAND]; m];
+        let mut sc = vec![[0.0f64; BAND]; m + P];
+        for j in 0..nb {
+            let q = P + j;
+            let l = &lb[q];
+            // A[nb + r][j] is non-zero only for the first and the last few columns
+            let edge = j < BAND || j + 2 * BAND >= m;
+            let mut s = [0.0f64; BAND];
+            for (r, v) in s.iter_mut().enumerate() {
+                let a = if edge { self.get_lower(nb + r, j) } else { 0.0 };
+                *v = a - sc[q - 3][r] * l[0] - sc[q - 2][r] * l[1] - sc[q - 1][r] * l[2];
+            }
+            sc[q] = s;
+            bl[j] = [s[0] * inv_d[q], s[1] * inv_d[q], s[2] * inv_d[q]];
+        }
+        // the corner: columns nb .. nb + r of row nb + r
+        for r in 0..BAND {
+            let i = nb + r;
+            for j in nb..=i {
+                let rj = j - nb;
+                let mut s = self.get_lower(i, j);
+                for c in 0..j {
+                    s -= sc[P + c][r] * bl[c][rj];
+                }
+                if j == i {
+                    inv_d[P + i] = pivot(s)?;
+                } else {
+                    sc[P + j][r] = s;
+                    bl[j][r] = s * inv_d[P + j];
+                }
+            }
+        }
+        // forward, L y = b, on a padded copy
+        let mut y = vec![[0.0f64; 2]; m + P];
+        y[P..].copy_from_slice(rhs);
+        for i in 0..nb {
+            let q = P + i;
+            let l = &lb[q];
+            let mut s = y[q];
+            for c in 0..2 {
+                s[c] -= l[0] * y[q - 3][c] + l[1] * y[q - 2][c] + l[2] * y[q - 1][c];
+            }
+            y[q] = s;
+        }
+        for r in 0..BAND {
+            let i = nb + r;
+            let mut s = y[P + i];
+            for (l, v) in bl[..i].iter().zip(&y[P..P + i]) {
+                s[0] -= l[r] * v[0];
+                s[1] -= l[r] * v[1];
+            }
+            y[P + i] = s;
+        }
+        // diagonal, z = D⁻¹ y, and backward, Lᵀ x = z (x in y[P..])
+        for (v, &w) in y.iter_mut().zip(&inv_d).skip(P) {
+            v[0] *= w;
+            v[1] *= w;
+        }
+        for i in (nb..m).rev() {
+            let mut s = y[P + i];
+            for k in (i + 1)..m {
+                let l = bl[i][k - nb];
+                s[0] -= l * y[P + k][0];
+                s[1] -= l * y[P + k][1];
+            }
+            y[P + i] = s;
+        }
+        let tail = [y[P + nb], y[P + nb + 1], y[P + nb + 2]];
+        for i in (0..nb).rev() {
+            let mut s = y[P + i];
+            // the band rows below (k = i + 1 ..= i + 3, those before the border)
+            for (d, k) in (i + 1..=(i + BAND).min(nb - 1)).enumerate() {
+                let l = lb[P + k][BAND - 1 - d];
+                s[0] -= l * y[P + k][0];
+                s[1] -= l * y[P + k][1];
+            }
+            let b = &bl[i];
+            for c in 0..2 {
+                s[c] -= b[0] * tail[0][c] + b[1] * tail[1][c] + b[2] * tail[2][c];
+            }
+            y[P + i] = s;
+        }
+        rhs.copy_from_slice(&y[P..]);
         Ok(())
     }
 }
