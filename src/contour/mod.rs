@@ -201,12 +201,14 @@ impl Contour {
                 }
             }
         };
+        // squared speeds compared: no square root per sample
+        let slow = (1e-3 * mean_speed).powi(2);
         local.for_each_derivative(16, |k, d| {
             if cusp.is_some() {
                 return;
             }
             let turned = prev.is_some_and(|q| q.dot(&d) <= 0.0);
-            if d.norm() < 1e-3 * mean_speed || turned {
+            if d.norm_squared() < slow || turned {
                 cusp = Some(k);
             }
             if let Some(a) = prev {

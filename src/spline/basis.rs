@@ -3,14 +3,17 @@
 /// Cubic B-spline basis weights at local coordinate `u ∈ [0, 1]`.
 #[inline(always)]
 pub(super) fn basis(u: f64) -> [f64; 4] {
+    // multiplications by constants only (a division is several times slower)
+    const SIXTH: f64 = 1.0 / 6.0;
+    const TWO_THIRDS: f64 = 2.0 / 3.0;
     let u2 = u * u;
     let u3 = u2 * u;
     let v = 1.0 - u;
     [
-        v * v * v / 6.0,
-        (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0,
-        (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0,
-        u3 / 6.0,
+        v * v * v * SIXTH,
+        0.5 * u3 - u2 + TWO_THIRDS,
+        0.5 * (u2 + u - u3) + SIXTH,
+        u3 * SIXTH,
     ]
 }
 
