@@ -5,7 +5,7 @@
 use super::band::CyclicBand;
 use super::basis::basis;
 use super::knots::{knot_density_map, remap};
-use super::PeriodicSpline;
+use super::{PeriodicSpline, PowerSpans};
 use crate::error::{Error, Result};
 use crate::geometry::{fast_floor, Vec2};
 
@@ -129,7 +129,11 @@ fn assemble(
         }
     };
     for (p, &t) in points.iter().zip(params) {
-        let tw = t - fast_floor(t);
+        let tw = if (0.0..1.0).contains(&t) {
+            t
+        } else {
+            t - fast_floor(t)
+        };
         let s = tw * mf;
         let i = ((s as i64).max(0) as usize).min(m - 1);
         if i != span {
@@ -165,7 +169,7 @@ fn solve_ctrl(points: &[Vec2], params: &[f64], m: usize, penalty: f64) -> Result
     Ok(rhs.into_iter().map(|r| Vec2::new(r[0], r[1])).collect())
 }
 
-fn residual_rms(spline: &PeriodicSpline, points: &[Vec2], params: &[f64]) -> f64 {
+fn residual_rms(spline: &PowerSpans, points: &[Vec2], params: &[f64]) -> f64 {
     let s: f64 = points
         .iter()
         .zip(params)
@@ -176,19 +180,15 @@ fn residual_rms(spline: &PeriodicSpline, points: &[Vec2], params: &[f64]) -> f64
 
 /// Moves each parameter to the foot point of its data point on the spline (Newton steps,
 /// each clamped to half a knot span so points cannot jump to another part of the curve).
-fn correct_params(spline: &PeriodicSpline, points: &[Vec2], params: &mut [f64]) {
+fn correct_params(spline: &PowerSpans, points: &[Vec2], params: &mut [f64]) {
     let max_step = 0.5 / spline.len() as f64;
     for (p, t) in points.iter().zip(params.iter_mut()) {
-        for _ in 0..1 {
-            let (c, d1, d2) = spline.eval2(*t);
-            let r = c - p;
-            let f = r.dot(&d1);
-            let fp = d1.norm_squared() + r.dot(&d2);
-            if fp <= 0.0 || !fp.is_finite() {
-                break;
-            }
-            let step = (f / fp).clamp(-max_step, max_step);
-            *t -= step;
+        let (c, d1, d2) = spline.eval2(*t);
+        let r = c - p;
+        let f = r.dot(&d1);
+        let fp = d1.norm_squared() + r.dot(&d2);
+        if fp > 0.0 && fp.is_finite() {
+            *t -= (f / fp).clamp(-max_step, max_step);
         }
     }
 }
@@ -309,25 +309,28 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
         None if options.adaptive_knots && !sparse => {
             // one solve on chord-length parameters, the points projected onto it
             let uniform = PeriodicSpline::new(solve_ctrl(points, &chord, m, ridge)?)?;
+            let uniform_power = PowerSpans::new(&uniform);
             let mut uniform_params = chord;
-            correct_params(&uniform, points, &mut uniform_params);
-            let uniform_rms = residual_rms(&uniform, points, &uniform_params);
+            correct_params(&uniform_power, points, &mut uniform_params);
+            let uniform_rms = residual_rms(&uniform_power, points, &uniform_params);
             let (mut spline, mut params) = (uniform.clone(), uniform_params.clone());
+            let mut power = uniform_power;
             for _ in 0..ADAPTIVE_ROUNDS {
                 let map = knot_density_map(&spline);
                 for t in params.iter_mut() {
                     *t = remap(&map, *t);
                 }
                 spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
-                correct_params(&spline, points, &mut params);
+                power = PowerSpans::new(&spline);
+                correct_params(&power, points, &mut params);
             }
-            let (mut spline, mut params) = (spline, params);
             for _ in 0..corrections {
                 spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
-                correct_params(&spline, points, &mut params);
+                power = PowerSpans::new(&spline);
+                correct_params(&power, points, &mut params);
             }
             // keep uniform knots where adaptation does not pay (flat residuals, e.g. noise)
-            let rms = residual_rms(&spline, points, &params);
+            let rms = residual_rms(&power, points, &params);
             if rms > uniform_rms {
                 (uniform, uniform_params, uniform_rms)
             } else {
@@ -356,13 +359,15 @@ fn corrected_fit(
     rounds: usize,
 ) -> Result<(PeriodicSpline, Vec<f64>, f64)> {
     let mut spline = PeriodicSpline::new(solve_ctrl(points, &params, m, penalty)?)?;
+    let mut power = PowerSpans::new(&spline);
     for _ in 0..rounds {
-        correct_params(&spline, points, &mut params);
+        correct_params(&power, points, &mut params);
         spline = PeriodicSpline::new(solve_ctrl(points, &params, m, penalty)?)?;
+        power = PowerSpans::new(&spline);
     }
     if rounds > 0 {
-        correct_params(&spline, points, &mut params);
+        correct_params(&power, points, &mut params);
     }
-    let rms = residual_rms(&spline, points, &params);
+    let rms = residual_rms(&power, points, &params);
     Ok((spline, params, rms))
 }

@@ -18,12 +18,14 @@ pub(super) fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
     let m = spline.len();
     const Q: usize = 4;
     let n = m * Q;
+    let inv_n = 1.0 / n as f64;
     let mut kappa = Vec::with_capacity(n);
     let mut speed = Vec::with_capacity(n);
     spline.for_each_midpoint_d1_d2(Q, |_, d1, d2| {
-        let sp = d1.norm();
-        kappa.push((d1.x * d2.y - d1.y * d2.x) / (sp * sp * sp));
-        speed.push(sp / n as f64); // arc length per sample step
+        let sq = d1.norm_squared();
+        let sp = sq.sqrt();
+        kappa.push((d1.x * d2.y - d1.y * d2.x) / (sq * sp));
+        speed.push(sp * inv_n); // arc length per sample step
     });
     let mut c4 = vec![0.0; n];
     for j in 0..n {
@@ -35,8 +37,11 @@ pub(super) fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
         let hm = 0.5 * (speed[jm] + speed[j]);
         let hp = 0.5 * (speed[j] + speed[jp]);
         let (km, k0, kp) = (kappa[jm], kappa[j], kappa[jp]);
-        let d1 = (kp - km) / (hm + hp);
-        let d2 = 2.0 * (hm * kp - (hm + hp) * k0 + hp * km) / (hm * hp * (hm + hp));
+        // one division: 1 / (hm + hp) = hm hp q
+        let hh = hm * hp;
+        let q = 1.0 / (hh * (hm + hp));
+        let d1 = (kp - km) * (hh * q);
+        let d2 = 2.0 * (hm * kp - (hm + hp) * k0 + hp * km) * q;
         c4[j] = ((d2 - k0 * k0 * k0).powi(2) + 9.0 * (k0 * d1).powi(2)).sqrt();
     }
     // knots per span: density (|C''''|^(2/9) per unit arc length) times the span's length
@@ -77,7 +82,11 @@ pub(super) fn knot_density_map(spline: &PeriodicSpline) -> Vec<f64> {
 /// Piecewise-linear map of a parameter through cumulative knot densities.
 pub(super) fn remap(cum: &[f64], t: f64) -> f64 {
     let m = cum.len() - 1;
-    let tw = t - fast_floor(t);
+    let tw = if (0.0..1.0).contains(&t) {
+        t
+    } else {
+        t - fast_floor(t)
+    };
     let s = tw * m as f64;
     let k = (s as usize).min(m - 1);
     let u = s - k as f64;

@@ -58,6 +58,69 @@ const GAUSS5: ([f64; 5], [f64; 5]) = (
     ],
 );
 
+/// A spline's spans in power form, `C(i/M + u/M) = a₀ + a₁u + a₂u² + a₃u³`, for the fit's
+/// evaluations at every data point (parameter correction, residuals): Horner's rule needs a
+/// third of the arithmetic of blending four control points with three sets of weights.
+pub(super) struct PowerSpans {
+    /// `[a₀, a₁, a₂, a₃]` of each span.
+    coef: Vec<[Vec2; 4]>,
+}
+
+impl PowerSpans {
+    pub(super) fn new(spline: &PeriodicSpline) -> Self {
+        let coef = (0..spline.len())
+            .map(|i| {
+                let [p0, p1, p2, p3] = *spline.span(i);
+                [
+                    (p0 + p1 * 4.0 + p2) * (1.0 / 6.0),
+                    (p2 - p0) * 0.5,
+                    (p0 - p1 * 2.0 + p2) * 0.5,
+                    (p3 - p0 + (p1 - p2) * 3.0) * (1.0 / 6.0),
+                ]
+            })
+            .collect();
+        Self { coef }
+    }
+
+    /// Number of spans (the spline's `M`).
+    pub(super) fn len(&self) -> usize {
+        self.coef.len()
+    }
+
+    #[inline(always)]
+    fn span(&self, x: f64) -> (&[Vec2; 4], f64) {
+        let m = self.coef.len();
+        let xw = if (0.0..1.0).contains(&x) {
+            x
+        } else {
+            x - fast_floor(x)
+        };
+        let s = xw * m as f64;
+        let i = (s as usize).min(m - 1);
+        (&self.coef[i], s - i as f64)
+    }
+
+    /// Point `C(x)`.
+    #[inline]
+    pub(super) fn point(&self, x: f64) -> Vec2 {
+        let ([a0, a1, a2, a3], u) = self.span(x);
+        *a0 + (*a1 + (*a2 + *a3 * u) * u) * u
+    }
+
+    /// Point, first and second derivative.
+    #[inline]
+    pub(super) fn eval2(&self, x: f64) -> (Vec2, Vec2, Vec2) {
+        let m = self.coef.len() as f64;
+        let ([a0, a1, a2, a3], u) = self.span(x);
+        let c3 = *a3 * u;
+        (
+            *a0 + (*a1 + (*a2 + c3) * u) * u,
+            (*a1 + (*a2 * 2.0 + c3 * 3.0) * u) * m,
+            (*a2 + c3 * 3.0) * (2.0 * m * m),
+        )
+    }
+}
+
 impl PeriodicSpline {
     /// Builds a spline from its control points.
     ///
