@@ -173,12 +173,25 @@ impl Contour {
         let m = local.len();
         let per_span = 128usize.div_ceil(m).max(4);
         let n = per_span * m;
-        let mut pts = Vec::with_capacity(n);
+        // A curve that turns about its control points' mean is a polar graph about it once
+        // its tangent turns once round (checked below): simple, without the crossing test.
+        let m_f = m as f64;
+        let mean = local
+            .control_points()
+            .iter()
+            .fold(Vec2::zeros(), |a, c| a + c)
+            / m_f;
+        let polar = local.turns_about(mean);
+        let mut pts = Vec::with_capacity(if polar { 0 } else { n });
         let mut speed_sum = 0.0;
-        local.for_each_sample(per_span, |_, p, d| {
-            pts.push(p);
-            speed_sum += d.norm();
-        });
+        if polar {
+            local.for_each_sample(per_span, |_, _, d| speed_sum += d.norm());
+        } else {
+            local.for_each_sample(per_span, |_, p, d| {
+                pts.push(p);
+                speed_sum += d.norm();
+            });
+        }
         let mean_speed = speed_sum / n as f64;
         // A cusp, or a loop too small for the polyline below to see: the speed nearly
         // vanishes, or the tangent turns by more than 90° within a sixteenth of a span
@@ -235,6 +248,9 @@ impl Contour {
             return Err(Error::SplineSelfIntersecting {
                 detail: format!("cusp near parameter {u:.4}"),
             });
+        }
+        if polar {
+            return Ok(());
         }
         // The polyline's segment k stands for the curve piece between its end samples, which
         // lies within |C''| h² / 8 of it (h = 1 / n): with C'' linear on a span, that is

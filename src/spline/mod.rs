@@ -5,7 +5,7 @@
 //! coordinate `u`, it blends `c_{i-1}, c_i, c_{i+1}, c_{i+2}` (indices modulo `M`), so the
 //! curve passes near `c_i` at `x = i/M`.
 //!
-//! One file per piece: `basis` (the cubic basis on a span), `band` (the cyclic band Cholesky
+//! One file per piece: `basis` (the cubic basis on a span), `band` (the cyclic band `L D Lᵀ`
 //! solver of the normal equations, `O(M)` in time and memory), `fit` (the least-squares fit,
 //! [`fit_periodic`]) and `knots` (the knot density of the adaptive refit). This file holds the
 //! spline itself and its evaluation.
@@ -294,6 +294,46 @@ impl PeriodicSpline {
         }
     }
 
+    /// Whether the curve turns strictly counter-clockwise about `c`: `(C(x) − c) × C'(x) > 0`
+    /// for every `x`, proved span by span (the product is a polynomial of degree 5 on a span;
+    /// all its Bernstein coefficients above a rounding margin make it positive there).
+    /// `false` when the proof fails, which does not mean the product has a zero.
+    ///
+    /// With its tangent turning once round, such a curve is a polar graph about `c` (every
+    /// ray from `c` meets it once), hence simple.
+    pub(crate) fn turns_about(&self, c: Vec2) -> bool {
+        let cross = |a: Vec2, b: Vec2| a.x * b.y - a.y * b.x;
+        (0..self.len()).all(|i| {
+            let [p0, p1, p2, p3] = *self.span(i);
+            // C − c = A0 + A1 u + A2 u² + A3 u³ and dC/du = A1 + 2 A2 u + 3 A3 u²
+            let a0 = (p0 + p1 * 4.0 + p2) * (1.0 / 6.0) - c;
+            let a1 = (p2 - p0) * 0.5;
+            let a2 = (p0 - p1 * 2.0 + p2) * 0.5;
+            let a3 = (p3 - p0 + (p1 - p2) * 3.0) * (1.0 / 6.0);
+            // power coefficients of the cross product (those of u⁵ and A1 × A1 vanish)
+            let q = [
+                cross(a0, a1),
+                2.0 * cross(a0, a2),
+                3.0 * cross(a0, a3) + cross(a1, a2),
+                2.0 * cross(a1, a3),
+                cross(a2, a3),
+            ];
+            // to the Bernstein basis of degree 5: b_j = Σ_i C(j, i) / C(5, i) q_i
+            let b = [
+                q[0],
+                q[0] + 0.2 * q[1],
+                q[0] + 0.4 * q[1] + 0.1 * q[2],
+                q[0] + 0.6 * q[1] + 0.3 * q[2] + 0.1 * q[3],
+                q[0] + 0.8 * q[1] + 0.6 * q[2] + 0.4 * q[3] + 0.2 * q[4],
+                q[0] + q[1] + q[2] + q[3] + q[4],
+            ];
+            // rounding margin: a bound on every product summed above
+            let size = a0.norm() + a1.norm() + a2.norm() + a3.norm();
+            let margin = 1e-12 * 6.0 * size * size;
+            b.iter().all(|&v| v > margin)
+        })
+    }
+
     /// Arc length, by 5-point Gauss–Legendre quadrature on each span.
     pub fn length(&self) -> f64 {
         let m = self.len();
@@ -372,6 +412,81 @@ impl PeriodicSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A small deterministic generator (no test dependency on the library's own code).
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn turning_about_a_point_is_proved_only_where_it_holds() {
+        // Random control polygons round the origin, from nearly round to wildly folded: when
+        // `turns_about` says yes, dense sampling must find (C − c) × C' > 0 everywhere and a
+        // polyline of the curve must not cross itself (brute force over all segment pairs).
+        let cross = |a: Vec2, b: Vec2| a.x * b.y - a.y * b.x;
+        let (mut yes, mut no) = (0, 0);
+        let mut state = 7u64;
+        for case in 0..400 {
+            let m = 8 + (case % 5) * 6;
+            let wild = 0.05 + 0.95 * lcg(&mut state);
+            let ctrl: Vec<Vec2> = (0..m)
+                .map(|k| {
+                    let a = (k as f64 + 3.0 * wild * (lcg(&mut state) - 0.5)) / m as f64
+                        * std::f64::consts::TAU;
+                    let r = 1.0 + 1.8 * wild * (lcg(&mut state) - 0.5);
+                    Vec2::new(r * a.cos(), r * a.sin())
+                })
+                .collect();
+            let s = PeriodicSpline::new(ctrl).unwrap();
+            let c = Vec2::new(0.6 * (lcg(&mut state) - 0.5), 0.6 * (lcg(&mut state) - 0.5));
+            if !s.turns_about(c) {
+                no += 1;
+                continue;
+            }
+            yes += 1;
+            let k = 64 * m;
+            let pts: Vec<Vec2> = (0..k).map(|j| s.point(j as f64 / k as f64)).collect();
+            for j in 0..k {
+                let x = (j as f64 + 0.37) / k as f64;
+                let (p, d) = s.eval1(x);
+                assert!(cross(p - c, d) > 0.0, "case {case}: not turning at {x}");
+            }
+            for a in 0..k {
+                for b in a + 2..k {
+                    if a == 0 && b == k - 1 {
+                        continue;
+                    }
+                    let (p, q) = (pts[a], pts[(a + 1) % k]);
+                    let (r, t) = (pts[b], pts[(b + 1) % k]);
+                    let side = |u: Vec2, v: Vec2, w: Vec2| cross(v - u, w - u);
+                    let meet =
+                        side(p, q, r) * side(p, q, t) < 0.0 && side(r, t, p) * side(r, t, q) < 0.0;
+                    assert!(!meet, "case {case}: segments {a} and {b} cross");
+                }
+            }
+        }
+        // both answers occur, and most gently perturbed polygons are proved
+        assert!(yes > 100 && no > 50, "proved {yes}, not proved {no}");
+    }
+
+    #[test]
+    fn a_circle_turns_about_its_centre_and_not_about_a_point_outside() {
+        let m = 24;
+        let ctrl: Vec<Vec2> = (0..m)
+            .map(|k| {
+                let a = k as f64 / m as f64 * std::f64::consts::TAU;
+                Vec2::new(3.0 + a.cos(), -2.0 + a.sin())
+            })
+            .collect();
+        let s = PeriodicSpline::new(ctrl).unwrap();
+        assert!(s.turns_about(Vec2::new(3.0, -2.0)));
+        assert!(s.turns_about(Vec2::new(3.5, -2.3)));
+        assert!(!s.turns_about(Vec2::new(5.0, -2.0)));
+        assert!(!s.reversed().turns_about(Vec2::new(3.0, -2.0)));
+    }
 
     #[test]
     fn parameter_correction_reduces_the_geometric_error() {
