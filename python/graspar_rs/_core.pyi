@@ -325,7 +325,7 @@ class Contour:
         >>> rows, cols = np.mgrid[:40, :60]
         >>> image = np.where((rows - 20) ** 2 / 100 + (cols - 30) ** 2 / 225 <= 1, 200, 30)
         >>> contour = gr.Contour.from_image(image.astype(np.uint8), pixel_size=0.5, origin=(-15.0, -10.0))
-        >>> np.round(contour.area_centroid, 2).tolist()
+        >>> (np.round(contour.area_centroid, 2) + 0.0).tolist()  # + 0.0 turns -0.0 into 0.0
         [0.0, 0.0]
         """
 
