@@ -108,6 +108,51 @@ pub(crate) struct Coverage {
 /// largest first (ties: the one whose first pixel comes first in raster order).
 /// `data.len()` must be `height * width` (checked by the caller).
 pub(crate) fn components(data: &[u8], height: usize, width: usize) -> (Vec<Component>, Coverage) {
+    let (runs, row_first) = mask_runs(data, height, width);
+    label(runs, &row_first, height, width)
+}
+
+/// [`components`] of the mask and of its complement (the zero bytes), from one pass over
+/// the pixels: the complement's runs are the gaps between the mask's.
+pub(crate) fn components_and_complement(
+    data: &[u8],
+    height: usize,
+    width: usize,
+) -> ((Vec<Component>, Coverage), (Vec<Component>, Coverage)) {
+    let (runs, row_first) = mask_runs(data, height, width);
+    let mut gaps: Vec<Run> = Vec::with_capacity(runs.len() + height);
+    let mut gap_first: Vec<usize> = Vec::with_capacity(height + 1);
+    for r in 0..height {
+        gap_first.push(gaps.len());
+        let mut prev = 0u32;
+        for run in &runs[row_first[r]..row_first[r + 1]] {
+            if run.start > prev {
+                gaps.push(Run {
+                    row: r as u32,
+                    start: prev,
+                    end: run.start,
+                });
+            }
+            prev = run.end;
+        }
+        if (prev as usize) < width {
+            gaps.push(Run {
+                row: r as u32,
+                start: prev,
+                end: width as u32,
+            });
+        }
+    }
+    gap_first.push(gaps.len());
+    (
+        label(runs, &row_first, height, width),
+        label(gaps, &gap_first, height, width),
+    )
+}
+
+/// The runs of nonzero bytes in raster order, and the index of each row's first run
+/// (`height + 1` entries).
+fn mask_runs(data: &[u8], height: usize, width: usize) -> (Vec<Run>, Vec<usize>) {
     let mut runs: Vec<Run> = Vec::new();
     let mut row_first: Vec<usize> = Vec::with_capacity(height + 1);
     for r in 0..height {
@@ -115,7 +160,16 @@ pub(crate) fn components(data: &[u8], height: usize, width: usize) -> (Vec<Compo
         row_runs(&data[r * width..(r + 1) * width], r as u32, &mut runs);
     }
     row_first.push(runs.len());
+    (runs, row_first)
+}
 
+/// The components of runs given in raster order, largest first.
+fn label(
+    runs: Vec<Run>,
+    row_first: &[usize],
+    height: usize,
+    width: usize,
+) -> (Vec<Component>, Coverage) {
     let mut parent: Vec<u32> = (0..runs.len() as u32).collect();
     for r in 1..height {
         let (prev_lo, prev_hi) = (row_first[r - 1], row_first[r]);
@@ -184,6 +238,27 @@ mod tests {
             .flat_map(|r| r.bytes().map(|b| (b == b'#') as u8))
             .collect();
         (data, h, w)
+    }
+
+    #[test]
+    fn the_complement_from_the_gaps_is_the_complement_labelled() {
+        // random masks from sparse specks to dense blobs, against labelling the inverted mask
+        let mut state = 99u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 33) as f64 / (1u64 << 31) as f64
+        };
+        for case in 0..200 {
+            let (h, w) = (1 + case % 17, 1 + (case * 7) % 23);
+            let p = next();
+            let data: Vec<u8> = (0..h * w).map(|_| (next() < p) as u8).collect();
+            let inverse: Vec<u8> = data.iter().map(|&v| 1 - v).collect();
+            let (a, b) = components_and_complement(&data, h, w);
+            assert_eq!(a, components(&data, h, w), "case {case}");
+            assert_eq!(b, components(&inverse, h, w), "case {case}");
+        }
     }
 
     #[test]

@@ -59,7 +59,7 @@ pub use camera::{CameraModel, PixelFrame};
 pub use colour::{grey_from_colour, ChannelOrder};
 pub use frame::{Frame, Rejected, Rejection};
 
-use components::{components, Component, Coverage};
+use components::{components, components_and_complement, Component, Coverage};
 use frame::{sort_out, Kept};
 use marching::{interpolated, midpoints, partial_area, trace_outer, Levels};
 use threshold::{bright_from_border, Histogram};
@@ -364,15 +364,35 @@ fn segment<T: Pixel>(
     let (comps, l, bin, cov) = match seg.bright_object {
         Some(b) => side(b),
         None => {
-            let (bright, dark) = (side(true), side(false));
             let dims = (image.height, image.width);
             let ratio = VisionOptions::default().split_ratio;
-            let b = polarity::bright_from_lumps(&bright.0, &dark.0, min_area, ratio, dims)
-                .unwrap_or_else(|| bright_from_border(image, threshold));
-            if b {
-                bright
+            let decide = |bright: &[Component], dark: &[Component]| {
+                polarity::bright_from_lumps(bright, dark, min_area, ratio, dims)
+                    .unwrap_or_else(|| bright_from_border(image, threshold))
+            };
+            // Bytes against a fractional threshold: no pixel is on it, so the dark side is
+            // the bright side's complement, labelled from the same pass over the pixels.
+            if T::as_bytes(image.data).is_some()
+                && threshold > 0.0
+                && threshold < 255.0
+                && threshold.fract() != 0.0
+            {
+                let lb = levels(true);
+                let bin = binarise(image, &lb);
+                let (bright, dark) = components_and_complement(&bin, image.height, image.width);
+                if decide(&bright.0, &dark.0) {
+                    (bright.0, lb, bin, bright.1)
+                } else {
+                    let inverse = bin.iter().map(|&v| 1 - v).collect();
+                    (dark.0, levels(false), inverse, dark.1)
+                }
             } else {
-                dark
+                let (bright, dark) = (side(true), side(false));
+                if decide(&bright.0, &dark.0) {
+                    bright
+                } else {
+                    dark
+                }
             }
         }
     };
