@@ -9,7 +9,10 @@ along the fingers into an :class:`~graspar_rs.viewpoint.sources.Observation`:
    gripper-plane coordinates at the rim's own depth and not scaled by one nominal depth. The
    depth ``z`` is the largest valid depth of the depth image within ``rim_window`` pixels of
    the point (the rim is the deepest surface seen near the silhouette), so missing pixels
-   and pixels off the object are skipped. The planner treats the fingers as parallel to the
+   and pixels off the object are skipped, averaged along the outline over
+   ``2 rim_window + 1`` pixels on either side (the window's maximum jumps from pixel to
+   pixel; unsmoothed, those jumps put sub-pixel wiggles, and shallow spurious bowls, into
+   the back-projected outline). The planner treats the fingers as parallel to the
    optical axis (orthographic); what remains of perspective is the difference between the
    rim seen from a point and the rim seen along parallel rays, of relative order
    ``(r / Z)² / 2`` for an object of radius ``r`` at depth ``Z``;
@@ -126,6 +129,14 @@ def rgbd_observation(
         # missing depths along the outline: interpolate along it
         k = np.arange(n)
         z = np.interp(k, k[ok], z[ok], period=n)
+    # The rim's depth is a smooth function along the outline, but the deepest pixel of each
+    # window jumps from pixel to pixel; back-projected (X = u z / f), those jumps would put
+    # wiggles of a fraction of a pixel into the outline, and each wiggle a shallow spurious
+    # bowl into δ(θ). So the depths are averaged along the outline, over 2 rim_window + 1 pixels
+    # of it on either side.
+    half = int(round(n / max(px.length, 1.0) * (2 * rim_window + 1)))
+    if half > 0 and n > 2 * half + 1:
+        z = np.convolve(np.r_[z[-half:], z, z[:half]], np.full(2 * half + 1, 1.0 / (2 * half + 1)), mode="valid")
     (fx, fy), (cx, cy) = (camera.fx, camera.fy), (camera.cx, camera.cy)
     xy = np.c_[(uv[:, 0] - cx) * z / fx, (uv[:, 1] - cy) * z / fy]
     contour = Contour.from_points(xy, smoothing=smoothing, control_points=control_points)
