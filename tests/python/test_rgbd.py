@@ -67,22 +67,39 @@ def test_an_rgbd_observation_places_the_contour_at_the_rims_depth():
         rgbd_observation(grey, depth[:10], CAM)
 
 
-@pytest.mark.parametrize("name, seed", [("pebble 1", 40), ("lump 3", 42)])
-def test_the_loop_through_the_rgbd_camera_reaches_the_exact_sources_bottom(name, seed):
+# smooth pebbles and lumps at 256² (the object's radius about 80 px), a faceted rock at 512²
+# (its silhouette's corners need the finer pixels: see docs/limitations.md and
+# benches/rgbd_agreement.py for every mesh)
+@pytest.mark.parametrize(
+    "name, seed, size",
+    [
+        ("pebble 0", 40, 256),
+        ("pebble 1", 40, 256),
+        ("pebble 5", 40, 256),
+        ("lump 0", 40, 256),
+        ("lump 3", 42, 256),
+        ("lump 5", 40, 256),
+        ("faceted 4", 40, 512),
+    ],
+)
+def test_the_loop_through_the_rgbd_camera_reaches_the_exact_sources_bottom(name, seed, size):
     mesh = dict(real_like_meshes())[name]
     g = paper_gripper()
+    cam_model = gr.CameraModel(1600.0 * size / 256, 1600.0 * size / 256, (size - 1) / 2, (size - 1) / 2)
     for r0 in random_rotations(2, seed=seed):
         exact = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
         assert exact.reason == "bottom"
-        cam = ViewpointLoop(RgbdViewSource(mesh, CAM, width=256, height=256, distance=400.0), g, strategy="adaptive").run(r0)
+        source = RgbdViewSource(mesh, cam_model, width=size, height=size, distance=400.0)
+        cam = ViewpointLoop(source, g, strategy="adaptive").run(r0)
         # the camera's measurement noise may leave the certificate short ("max_views"), but
         # the bowl bottom reached is the exact source's
         assert cam.answer is not None and cam.answer.feasible
         assert cam.answer.delta == pytest.approx(exact.answer.delta, rel=0.01)
 
 
-def test_the_loop_through_a_noisy_rgbd_camera_with_holes():
-    mesh = dict(real_like_meshes())["pebble 1"]
+@pytest.mark.parametrize("name", ["pebble 1", "lump 5"])
+def test_the_loop_through_a_noisy_rgbd_camera_with_holes(name):
+    mesh = dict(real_like_meshes())[name]
     g = paper_gripper()
     for r0 in random_rotations(2, seed=40):
         exact = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
