@@ -58,6 +58,18 @@ const GAUSS5: ([f64; 5], [f64; 5]) = (
     ],
 );
 
+/// The span of control points `[p0, p1, p2, p3]` in power form: `[a₀, a₁, a₂, a₃]` with
+/// `C(u) = a₀ + a₁u + a₂u² + a₃u³` on `u ∈ [0, 1]`.
+#[inline]
+fn power_form(&[p0, p1, p2, p3]: &[Vec2; 4]) -> [Vec2; 4] {
+    [
+        (p0 + p1 * 4.0 + p2) * (1.0 / 6.0),
+        (p2 - p0) * 0.5,
+        (p0 - p1 * 2.0 + p2) * 0.5,
+        (p3 - p0 + (p1 - p2) * 3.0) * (1.0 / 6.0),
+    ]
+}
+
 /// A spline's spans in power form, `C(i/M + u/M) = a₀ + a₁u + a₂u² + a₃u³`, for the fit's
 /// evaluations at every data point (parameter correction, residuals): Horner's rule needs a
 /// third of the arithmetic of blending four control points with three sets of weights.
@@ -69,15 +81,7 @@ pub(super) struct PowerSpans {
 impl PowerSpans {
     pub(super) fn new(spline: &PeriodicSpline) -> Self {
         let coef = (0..spline.len())
-            .map(|i| {
-                let [p0, p1, p2, p3] = *spline.span(i);
-                [
-                    (p0 + p1 * 4.0 + p2) * (1.0 / 6.0),
-                    (p2 - p0) * 0.5,
-                    (p0 - p1 * 2.0 + p2) * 0.5,
-                    (p3 - p0 + (p1 - p2) * 3.0) * (1.0 / 6.0),
-                ]
-            })
+            .map(|i| power_form(spline.span(i)))
             .collect();
         Self { coef }
     }
@@ -304,12 +308,9 @@ impl PeriodicSpline {
     pub(crate) fn turns_about(&self, c: Vec2) -> bool {
         let cross = |a: Vec2, b: Vec2| a.x * b.y - a.y * b.x;
         (0..self.len()).all(|i| {
-            let [p0, p1, p2, p3] = *self.span(i);
             // C − c = A0 + A1 u + A2 u² + A3 u³ and dC/du = A1 + 2 A2 u + 3 A3 u²
-            let a0 = (p0 + p1 * 4.0 + p2) * (1.0 / 6.0) - c;
-            let a1 = (p2 - p0) * 0.5;
-            let a2 = (p0 - p1 * 2.0 + p2) * 0.5;
-            let a3 = (p3 - p0 + (p1 - p2) * 3.0) * (1.0 / 6.0);
+            let [a0, a1, a2, a3] = power_form(self.span(i));
+            let a0 = a0 - c;
             // power coefficients of the cross product (those of u⁵ and A1 × A1 vanish)
             let q = [
                 cross(a0, a1),
