@@ -1,5 +1,6 @@
 //! `Contour` and `Gripper` for Python.
 
+use super::convert::image::{segmentation, PixelSize, Pixels, VisionArgs};
 use super::convert::{check_finite, detach, floats, rows, scalar_or_vector, vec2_array};
 use super::errors::input_error;
 use super::state::{self, In, Out};
@@ -191,7 +192,7 @@ impl PyContour {
     fn from_mask(
         py: Python<'_>,
         mask: &Bound<'_, PyAny>,
-        pixel_size: Option<super::vision::PixelSize>,
+        pixel_size: Option<PixelSize>,
         origin: Option<(f64, f64)>,
         smoothing: Option<f64>,
         control_points: Option<i64>,
@@ -199,7 +200,7 @@ impl PyContour {
         allow_border: bool,
         max_points: i64,
     ) -> PyResult<Self> {
-        let args = super::vision::VisionArgs::single(
+        let opts = VisionArgs::new(
             pixel_size,
             origin,
             smoothing,
@@ -207,9 +208,12 @@ impl PyContour {
             min_area,
             allow_border,
             max_points,
-            None,
-        );
-        super::vision::contour_from_mask(py, mask, &args)
+        )
+        .options()?;
+        let px = Pixels::mask(mask, "mask")?;
+        let mask = px.view()?;
+        let inner = detach(py, || mask.mask_contour(&opts))?;
+        Ok(Self { inner })
     }
 
     /// The contour of the largest object of a grey image, placed on the grey levels.
@@ -283,7 +287,7 @@ impl PyContour {
         threshold: Option<f64>,
         bright_object: Option<bool>,
         adaptive_window: Option<i64>,
-        pixel_size: Option<super::vision::PixelSize>,
+        pixel_size: Option<PixelSize>,
         origin: Option<(f64, f64)>,
         smoothing: Option<f64>,
         control_points: Option<i64>,
@@ -291,7 +295,7 @@ impl PyContour {
         allow_border: bool,
         max_points: i64,
     ) -> PyResult<Self> {
-        let args = super::vision::VisionArgs::single(
+        let opts = VisionArgs::new(
             pixel_size,
             origin,
             smoothing,
@@ -299,9 +303,13 @@ impl PyContour {
             min_area,
             allow_border,
             max_points,
-            adaptive_window,
-        );
-        super::vision::contour_from_image(py, image, threshold, bright_object, &args)
+        )
+        .options()?;
+        let seg = segmentation(threshold, bright_object, adaptive_window)?;
+        let px = Pixels::image(image, "image")?;
+        let image = px.view()?;
+        let inner = detach(py, || image.contour(&seg, &opts))?;
+        Ok(Self { inner })
     }
 
     /// A contour from the control points of a uniform periodic cubic B-spline.

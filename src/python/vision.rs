@@ -3,294 +3,19 @@
 //! released.
 
 use super::contour::{PyContour, PyGripper};
-use super::convert::{as_array, detach, rows, vec2_array};
-use super::errors::input_error;
+use super::convert::image::{segmentation, PixelSize, Pixels, VisionArgs};
+use super::convert::{detach, rows, vec2_array};
 use super::plan::{BatchArgs, PyPlan2D};
 use super::state::{self, In, Out};
 use crate::contour::Contour;
 use crate::error::Result as CoreResult;
 use crate::geometry::Vec2;
 use crate::grasp2d::{Plan2D, PlanOptions};
-use crate::pipeline::{plan_image, plan_mask};
-use crate::spline::FitOptions;
-use crate::vision::{
-    grey_levels, objects_from_image, objects_from_mask, CameraModel, ImageObject, ImageView,
-    PixelFrame, Segmentation, VisionOptions,
-};
-use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use crate::pipeline::plan_any_image;
+use crate::vision::{AnyImage, CameraModel, ImageObject, Segmentation, VisionOptions};
+use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-
-/// `pixel_size`: one side for square pixels, or `(along columns, along rows)`.
-#[derive(FromPyObject, Clone, Copy)]
-pub enum PixelSize {
-    /// Square pixels.
-    Scalar(f64),
-    /// `(x, y)` sizes.
-    Pair((f64, f64)),
-}
-
-impl PixelSize {
-    fn pair(self) -> [f64; 2] {
-        match self {
-            PixelSize::Scalar(s) => [s, s],
-            PixelSize::Pair((a, b)) => [a, b],
-        }
-    }
-}
-
-/// The keyword arguments shared by the image functions.
-pub struct VisionArgs {
-    pub pixel_size: Option<PixelSize>,
-    pub origin: Option<(f64, f64)>,
-    pub smoothing: Option<f64>,
-    pub control_points: Option<i64>,
-    pub min_area: i64,
-    pub allow_border: bool,
-    pub max_points: i64,
-    pub split_touching: Option<bool>,
-    pub split_ratio: f64,
-    pub adaptive_window: Option<i64>,
-}
-
-impl VisionArgs {
-    /// The arguments of the single-object functions (no split options).
-    #[allow(clippy::too_many_arguments)]
-    pub fn single(
-        pixel_size: Option<PixelSize>,
-        origin: Option<(f64, f64)>,
-        smoothing: Option<f64>,
-        control_points: Option<i64>,
-        min_area: i64,
-        allow_border: bool,
-        max_points: i64,
-        adaptive_window: Option<i64>,
-    ) -> Self {
-        Self {
-            pixel_size,
-            origin,
-            smoothing,
-            control_points,
-            min_area,
-            allow_border,
-            max_points,
-            split_touching: None,
-            split_ratio: 0.7,
-            adaptive_window,
-        }
-    }
-}
-
-impl VisionArgs {
-    fn options(&self) -> PyResult<VisionOptions> {
-        let nonneg = |v: i64, name: &str| -> PyResult<usize> {
-            usize::try_from(v).map_err(|_| input_error(format!("{name}: must be >= 0, got {v}")))
-        };
-        let control_points = match self.control_points {
-            None => None,
-            Some(m) => Some(nonneg(m, "control_points")?),
-        };
-        let frame = PixelFrame {
-            origin: self.origin.map_or([0.0, 0.0], |o| [o.0, o.1]),
-            pixel_size: self.pixel_size.map_or([1.0, 1.0], PixelSize::pair),
-        };
-        frame.validate()?;
-        Ok(VisionOptions {
-            frame,
-            fit: FitOptions {
-                control_points,
-                smoothing: self.smoothing,
-                ..FitOptions::default()
-            },
-            min_area: nonneg(self.min_area, "min_area")?,
-            allow_border: self.allow_border,
-            max_points: nonneg(self.max_points, "max_points")?,
-            split_touching: self.split_touching,
-            split_ratio: self.split_ratio,
-        })
-    }
-}
-
-/// A validated 2-D pixel array of one of the supported dtypes.
-enum Pixels<'py> {
-    Bool(PyReadonlyArray2<'py, u8>),
-    U8(PyReadonlyArray2<'py, u8>),
-    U16(PyReadonlyArray2<'py, u16>),
-    U32(PyReadonlyArray2<'py, u32>),
-    U64(PyReadonlyArray2<'py, u64>),
-    I8(PyReadonlyArray2<'py, i8>),
-    I16(PyReadonlyArray2<'py, i16>),
-    I32(PyReadonlyArray2<'py, i32>),
-    I64(PyReadonlyArray2<'py, i64>),
-    F32(PyReadonlyArray2<'py, f32>),
-    F64(PyReadonlyArray2<'py, f64>),
-}
-
-/// A grey image from a colour one: (H, W, 3) RGB or (H, W, 4) RGBA to the BT.601 luma, in
-/// the image's own units (see [`crate::vision::colour`]); other arrays pass unchanged.
-fn grey_of<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
-    let py = obj.py();
-    let np = py.import("numpy")?;
-    let arr = as_array(obj, what)?;
-    let nd: usize = arr.getattr("ndim")?.extract()?;
-    if nd != 3 {
-        return Ok(arr);
-    }
-    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
-    let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
-    if !(shape[2] == 3 || shape[2] == 4) || !matches!(kind.as_str(), "u" | "i" | "f" | "b") {
-        return Err(input_error(format!(
-            "{what}: expected a 2-dimensional (H, W) grey image, or a colour image of shape (H, W, 3) (RGB) or (H, W, 4) (RGBA), got shape {shape:?} and dtype {}; pass a single channel as image[..., k]",
-            arr.getattr("dtype")?.str()?
-        )));
-    }
-    let kw = PyDict::new(py);
-    kw.set_item("dtype", np.getattr("float64")?)?;
-    let f = np.call_method("ascontiguousarray", (arr,), Some(&kw))?;
-    let f = f.cast::<numpy::PyArray3<f64>>()?.try_readonly()?;
-    let data = f
-        .as_slice()
-        .map_err(|e| input_error(format!("{what}: {e}")))?;
-    let (h, w, c) = (shape[0], shape[1], shape[2]);
-    let grey = detach(py, || {
-        crate::vision::grey_from_colour(data, h, w, c, crate::vision::ChannelOrder::Rgb)
-    })?;
-    let flat = numpy::PyArray1::from_vec(py, grey);
-    Ok(flat.reshape([h, w])?.into_any())
-}
-
-fn pixels<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Pixels<'py>> {
-    let py = obj.py();
-    let np = py.import("numpy")?;
-    let arr = as_array(obj, what)?;
-    let nd: usize = arr.getattr("ndim")?.extract()?;
-    if nd != 2 {
-        let shape = arr.getattr("shape")?.str()?.to_string();
-        let hint = if what.contains("mask") || what.contains("labels") {
-            "; a colour mask can be read with mask.any(axis=2), one channel with mask[..., 0]"
-        } else {
-            "; colour images are (H, W, 3) RGB or (H, W, 4) RGBA (OpenCV's BGR: image[..., ::-1])"
-        };
-        return Err(input_error(format!(
-            "{what}: expected a 2-dimensional (H, W) array, got shape {shape}{hint}"
-        )));
-    }
-    let dtype = arr.getattr("dtype")?;
-    let kind: String = dtype.getattr("kind")?.extract()?;
-    let size: usize = dtype.getattr("itemsize")?.extract()?;
-    let contiguous = |a: Bound<'py, PyAny>| np.call_method1("ascontiguousarray", (a,));
-    let cast = |a: Bound<'py, PyAny>, to: &str| -> PyResult<Bound<'py, PyAny>> {
-        let kw = PyDict::new(py);
-        kw.set_item("dtype", np.getattr(to)?)?;
-        np.call_method("ascontiguousarray", (a,), Some(&kw))
-    };
-    macro_rules! read {
-        ($variant:ident, $t:ty, $a:expr) => {{
-            let a = $a;
-            let a = a.cast::<PyArray2<$t>>()?;
-            Pixels::$variant(a.try_readonly()?)
-        }};
-    }
-    Ok(match (kind.as_str(), size) {
-        ("b", _) => read!(
-            Bool,
-            u8,
-            contiguous(arr)?.call_method1("view", (np.getattr("uint8")?,))?
-        ),
-        ("u", 1) => read!(U8, u8, contiguous(arr)?),
-        ("u", 2) => read!(U16, u16, contiguous(arr)?),
-        ("u", 4) => read!(U32, u32, contiguous(arr)?),
-        ("u", 8) => read!(U64, u64, contiguous(arr)?),
-        ("i", 1) => read!(I8, i8, contiguous(arr)?),
-        ("i", 2) => read!(I16, i16, contiguous(arr)?),
-        ("i", 4) => read!(I32, i32, contiguous(arr)?),
-        ("i", 8) => read!(I64, i64, contiguous(arr)?),
-        ("f", 4) => read!(F32, f32, contiguous(arr)?),
-        ("f", 8) => read!(F64, f64, contiguous(arr)?),
-        ("f", _) => read!(F64, f64, cast(arr, "float64")?),
-        _ => {
-            let dt = dtype.str()?.to_string();
-            return Err(input_error(format!(
-                "{what}: expected a bool, integer or float array, got dtype {dt}"
-            )));
-        }
-    })
-}
-
-/// Runs `$body` with `$v` bound to an [`ImageView`] of the pixels, whatever their dtype.
-macro_rules! with_view {
-    ($px:expr, |$v:ident, $is_bool:ident| $body:expr) => {{
-        macro_rules! go {
-            ($a:expr, $b:expr) => {{
-                let shape = $a.shape().to_vec();
-                let data = $a
-                    .as_slice()
-                    .map_err(|e| input_error(format!("array: {e}")))?;
-                let $v = ImageView::new(data, shape[0], shape[1])?;
-                let $is_bool: bool = $b;
-                $body
-            }};
-        }
-        match &$px {
-            Pixels::Bool(a) => go!(a, true),
-            Pixels::U8(a) => go!(a, false),
-            Pixels::U16(a) => go!(a, false),
-            Pixels::U32(a) => go!(a, false),
-            Pixels::U64(a) => go!(a, false),
-            Pixels::I8(a) => go!(a, false),
-            Pixels::I16(a) => go!(a, false),
-            Pixels::I32(a) => go!(a, false),
-            Pixels::I64(a) => go!(a, false),
-            Pixels::F32(a) => go!(a, false),
-            Pixels::F64(a) => go!(a, false),
-        }
-    }};
-}
-
-fn segmentation(
-    threshold: Option<f64>,
-    bright_object: Option<bool>,
-    adaptive_window: Option<i64>,
-) -> Segmentation {
-    Segmentation {
-        threshold,
-        bright_object,
-        // a negative window is refused by the core like any window below 3
-        adaptive_window: adaptive_window.map(|w| usize::try_from(w).unwrap_or(0)),
-    }
-}
-
-/// `Contour.from_mask`.
-pub fn contour_from_mask(
-    py: Python<'_>,
-    mask: &Bound<'_, PyAny>,
-    args: &VisionArgs,
-) -> PyResult<PyContour> {
-    let opts = args.options()?;
-    let px = pixels(mask, "mask")?;
-    let inner = with_view!(px, |v, _b| detach(py, || Contour::from_mask(&v, &opts)))?;
-    Ok(PyContour { inner })
-}
-
-/// `Contour.from_image` (a bool image is a mask).
-pub fn contour_from_image(
-    py: Python<'_>,
-    image: &Bound<'_, PyAny>,
-    threshold: Option<f64>,
-    bright_object: Option<bool>,
-    args: &VisionArgs,
-) -> PyResult<PyContour> {
-    let opts = args.options()?;
-    let seg = segmentation(threshold, bright_object, args.adaptive_window);
-    let grey = grey_of(image, "image")?;
-    let px = pixels(&grey, "image")?;
-    let inner = with_view!(px, |v, is_bool| detach(py, || if is_bool {
-        Contour::from_mask(&v, &opts)
-    } else {
-        Contour::from_image(&v, &seg, &opts)
-    }))?;
-    Ok(PyContour { inner })
-}
 
 /// One object of an image: a connected component and its fitted contour.
 ///
@@ -608,23 +333,20 @@ pub fn objects_from_mask_py(
     split_touching: Option<bool>,
     split_ratio: f64,
 ) -> PyResult<super::frame::PyFrame> {
-    let opts = VisionArgs {
-        split_touching,
-        split_ratio,
-        ..VisionArgs::single(
-            pixel_size,
-            origin,
-            smoothing,
-            control_points,
-            min_area,
-            allow_border,
-            max_points,
-            None,
-        )
-    }
+    let opts = VisionArgs::new(
+        pixel_size,
+        origin,
+        smoothing,
+        control_points,
+        min_area,
+        allow_border,
+        max_points,
+    )
+    .split(split_touching, split_ratio)
     .options()?;
-    let px = pixels(mask, "mask")?;
-    let frame = with_view!(px, |v, _b| detach(py, || objects_from_mask(&v, &opts)))?;
+    let px = Pixels::mask(mask, "mask")?;
+    let mask = px.view()?;
+    let frame = detach(py, || mask.mask_objects(&opts))?;
     super::frame::PyFrame::new(py, frame)
 }
 
@@ -712,29 +434,21 @@ pub fn objects_from_image_py(
     split_touching: Option<bool>,
     split_ratio: f64,
 ) -> PyResult<super::frame::PyFrame> {
-    let opts = VisionArgs {
-        split_touching,
-        split_ratio,
-        ..VisionArgs::single(
-            pixel_size,
-            origin,
-            smoothing,
-            control_points,
-            min_area,
-            allow_border,
-            max_points,
-            None,
-        )
-    }
+    let opts = VisionArgs::new(
+        pixel_size,
+        origin,
+        smoothing,
+        control_points,
+        min_area,
+        allow_border,
+        max_points,
+    )
+    .split(split_touching, split_ratio)
     .options()?;
-    let seg = segmentation(threshold, bright_object, adaptive_window);
-    let grey = grey_of(image, "image")?;
-    let px = pixels(&grey, "image")?;
-    let frame = with_view!(px, |v, is_bool| detach(py, || if is_bool {
-        objects_from_mask(&v, &opts)
-    } else {
-        objects_from_image(&v, &seg, &opts)
-    }))?;
+    let seg = segmentation(threshold, bright_object, adaptive_window)?;
+    let px = Pixels::image(image, "image")?;
+    let image = px.view()?;
+    let frame = detach(py, || image.objects(&seg, &opts))?;
     super::frame::PyFrame::new(py, frame)
 }
 
@@ -798,7 +512,7 @@ pub fn objects_from_labels_py(
     allow_border: bool,
     max_points: i64,
 ) -> PyResult<super::frame::PyFrame> {
-    let opts = VisionArgs::single(
+    let opts = VisionArgs::new(
         pixel_size,
         origin,
         smoothing,
@@ -806,18 +520,11 @@ pub fn objects_from_labels_py(
         min_area,
         allow_border,
         max_points,
-        None,
     )
     .options()?;
-    let px = pixels(labels, "labels")?;
-    if let Pixels::Bool(_) = px {
-        return Err(input_error(
-            "labels: expected an integer label image (one label per object, 0 for the background), got a bool mask; use objects_from_mask for a mask",
-        ));
-    }
-    let frame = with_view!(px, |v, _b| detach(py, || {
-        crate::vision::objects_from_labels(&v, &opts)
-    }))?;
+    let px = Pixels::mask(labels, "labels")?;
+    let labels = px.view()?;
+    let frame = detach(py, || labels.label_objects(&opts))?;
     super::frame::PyFrame::new(py, frame)
 }
 
@@ -909,7 +616,7 @@ pub fn plan_image_py(
     max_points: i64,
     min_depth: f64,
 ) -> PyResult<(PyContour, PyPlan2D)> {
-    let args = VisionArgs::single(
+    let args = VisionArgs::new(
         pixel_size,
         origin,
         smoothing,
@@ -917,14 +624,12 @@ pub fn plan_image_py(
         min_area,
         allow_border,
         max_points,
-        adaptive_window,
     );
-    let setup = ImagePlanSetup::new(&args, threshold, bright_object, min_depth)?;
+    let setup = ImagePlanSetup::new(&args, threshold, bright_object, adaptive_window, min_depth)?;
     let g = &gripper.inner;
-    let grey = grey_of(image, "image")?;
-    let px = pixels(&grey, "image")?;
-    let view = any_view(&px)?;
-    let (contour, plan) = detach(py, || setup.plan(&view, g))?;
+    let px = Pixels::image(image, "image")?;
+    let image = px.view()?;
+    let (contour, plan) = detach(py, || setup.plan(&image, g))?;
     Ok((PyContour { inner: contour }, PyPlan2D::new(py, plan)?))
 }
 
@@ -940,11 +645,12 @@ impl ImagePlanSetup {
         args: &VisionArgs,
         threshold: Option<f64>,
         bright_object: Option<bool>,
+        adaptive_window: Option<i64>,
         min_depth: f64,
     ) -> PyResult<Self> {
         Ok(ImagePlanSetup {
             vision: args.options()?,
-            segmentation: segmentation(threshold, bright_object, args.adaptive_window),
+            segmentation: segmentation(threshold, bright_object, adaptive_window)?,
             plan: PlanOptions {
                 min_depth,
                 ..PlanOptions::default()
@@ -952,67 +658,13 @@ impl ImagePlanSetup {
         })
     }
 
-    /// The largest object of one image (a mask is planned as a mask), fitted and planned.
     fn plan(
         &self,
-        view: &AnyView<'_>,
+        image: &AnyImage<'_>,
         g: &crate::gripper::Gripper,
     ) -> CoreResult<(Contour, Plan2D)> {
-        let (seg, opts, po) = (&self.segmentation, &self.vision, &self.plan);
-        match view {
-            AnyView::Mask(v) => plan_mask(v, opts, g, po),
-            AnyView::U8(v) => plan_image(v, seg, opts, g, po),
-            AnyView::U16(v) => plan_image(v, seg, opts, g, po),
-            AnyView::U32(v) => plan_image(v, seg, opts, g, po),
-            AnyView::U64(v) => plan_image(v, seg, opts, g, po),
-            AnyView::I8(v) => plan_image(v, seg, opts, g, po),
-            AnyView::I16(v) => plan_image(v, seg, opts, g, po),
-            AnyView::I32(v) => plan_image(v, seg, opts, g, po),
-            AnyView::I64(v) => plan_image(v, seg, opts, g, po),
-            AnyView::F32(v) => plan_image(v, seg, opts, g, po),
-            AnyView::F64(v) => plan_image(v, seg, opts, g, po),
-        }
+        plan_any_image(image, &self.segmentation, &self.vision, g, &self.plan)
     }
-}
-
-/// A borrowed view of an image, by dtype (masks apart: they are planned as masks).
-enum AnyView<'a> {
-    Mask(ImageView<'a, u8>),
-    U8(ImageView<'a, u8>),
-    U16(ImageView<'a, u16>),
-    U32(ImageView<'a, u32>),
-    U64(ImageView<'a, u64>),
-    I8(ImageView<'a, i8>),
-    I16(ImageView<'a, i16>),
-    I32(ImageView<'a, i32>),
-    I64(ImageView<'a, i64>),
-    F32(ImageView<'a, f32>),
-    F64(ImageView<'a, f64>),
-}
-
-fn any_view<'a>(px: &'a Pixels<'_>) -> PyResult<AnyView<'a>> {
-    macro_rules! go {
-        ($a:expr, $variant:ident) => {{
-            let shape = $a.shape().to_vec();
-            let data = $a
-                .as_slice()
-                .map_err(|e| input_error(format!("array: {e}")))?;
-            AnyView::$variant(ImageView::new(data, shape[0], shape[1])?)
-        }};
-    }
-    Ok(match px {
-        Pixels::Bool(a) => go!(a, Mask),
-        Pixels::U8(a) => go!(a, U8),
-        Pixels::U16(a) => go!(a, U16),
-        Pixels::U32(a) => go!(a, U32),
-        Pixels::U64(a) => go!(a, U64),
-        Pixels::I8(a) => go!(a, I8),
-        Pixels::I16(a) => go!(a, I16),
-        Pixels::I32(a) => go!(a, I32),
-        Pixels::I64(a) => go!(a, I64),
-        Pixels::F32(a) => go!(a, F32),
-        Pixels::F64(a) => go!(a, F64),
-    })
 }
 
 /// :func:`plan_image` on many images on all cores with the GIL released.
@@ -1094,7 +746,7 @@ pub fn plan_image_batch_py(
     errors: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
     let batch = BatchArgs::new(threads, errors)?;
-    let args = VisionArgs::single(
+    let args = VisionArgs::new(
         pixel_size,
         origin,
         smoothing,
@@ -1102,17 +754,16 @@ pub fn plan_image_batch_py(
         min_area,
         allow_border,
         max_points,
-        None,
     );
-    let setup = ImagePlanSetup::new(&args, threshold, bright_object, min_depth)?;
+    let setup = ImagePlanSetup::new(&args, threshold, bright_object, None, min_depth)?;
     let g = &gripper.inner;
     // read every array first (with the GIL), then plan them all without it
     let mut px = Vec::with_capacity(images.len());
     for (i, im) in images.iter().enumerate() {
         let what = format!("images[{i}]");
-        px.push(pixels(&grey_of(im, &what)?, &what)?);
+        px.push(Pixels::image(im, &what)?);
     }
-    let views = px.iter().map(any_view).collect::<PyResult<Vec<_>>>()?;
+    let views = px.iter().map(Pixels::view).collect::<PyResult<Vec<_>>>()?;
     let results = detach(py, || {
         crate::pipeline::batch::par_map(batch.threads, &views, |v| setup.plan(v, g))
     })?;
@@ -1179,10 +830,10 @@ pub fn grey_levels_py(
     bright_object: Option<bool>,
     adaptive_window: Option<i64>,
 ) -> PyResult<(f64, bool, f64, f64)> {
-    let seg = segmentation(threshold, bright_object, adaptive_window);
-    let grey = grey_of(image, "image")?;
-    let px = pixels(&grey, "image")?;
-    let l = with_view!(px, |v, _b| detach(py, || grey_levels(&v, &seg)))?;
+    let seg = segmentation(threshold, bright_object, adaptive_window)?;
+    let px = Pixels::image(image, "image")?;
+    let image = px.view()?;
+    let l = detach(py, || image.grey_levels(&seg))?;
     Ok((l.threshold, l.bright_object, l.background, l.foreground))
 }
 

@@ -35,6 +35,7 @@
 //! ```
 
 mod adaptive_threshold;
+mod any_image;
 pub mod camera;
 pub mod colour;
 mod components;
@@ -55,6 +56,7 @@ use crate::error::{Error, Result};
 use crate::geometry::Vec2;
 use crate::spline::FitOptions;
 
+pub use any_image::{AnyImage, ImageFn};
 pub use camera::{CameraModel, PixelFrame};
 pub use colour::{grey_from_colour, ChannelOrder};
 pub use frame::{Frame, Rejected, Rejection};

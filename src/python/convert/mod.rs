@@ -1,5 +1,7 @@
 //! Conversions at the Python boundary: validated arrays in, numpy arrays out, and the one
-//! helper that releases the GIL around core calls.
+//! helper that releases the GIL around core calls; [`image`] reads image arguments.
+
+pub mod image;
 
 use super::errors::{input_error, to_pyerr};
 use crate::error::Result as CoreResult;
