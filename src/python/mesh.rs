@@ -1,7 +1,7 @@
 //! `Mesh`, `Silhouette`, `silhouette`, `contacts_3d` and the procedural shapes for Python.
 
 use super::contour::PyContour;
-use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, vec2_array};
+use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, shaped, vec2_array};
 use super::errors::{input_error, to_pyerr};
 use super::grasp3d::PyContacts3D;
 use super::plan::PyGrasp2D;
@@ -11,7 +11,6 @@ use crate::mesh::{shapes, silhouette, Mesh, Silhouette};
 use crate::pipeline::contacts_3d;
 use crate::spline::FitOptions;
 use nalgebra::Matrix3;
-use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -37,15 +36,9 @@ fn int_rows3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[i64; 3]>> {
             "{what}: expected an (F, 3) array, got shape {shape:?}"
         )));
     }
-    if kind == "u" {
-        // values beyond int64 would wrap; reject them by name
-        let big: bool = arr
-            .call_method0("max")
-            .and_then(|m| m.ge(i64::MAX as u64))
-            .unwrap_or(false);
-        if shape[0] > 0 && big {
-            return Err(input_error(format!("{what}: index beyond int64")));
-        }
+    // values beyond int64 would wrap; reject them by name (an empty array has no maximum)
+    if kind == "u" && shape[0] > 0 && arr.call_method0("max")?.ge(i64::MAX as u64)? {
+        return Err(input_error(format!("{what}: index beyond int64")));
     }
     let kw = PyDict::new(py);
     kw.set_item("dtype", np.getattr("int64")?)?;
@@ -165,9 +158,7 @@ impl PyMesh {
     fn faces<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
         let f = self.inner.faces();
         let flat: Vec<i64> = f.iter().flatten().map(|&i| i as i64).collect();
-        Array2::from_shape_vec((f.len(), 3), flat)
-            .unwrap_or_else(|_| Array2::zeros((0, 3)))
-            .into_pyarray(py)
+        shaped(f.len(), 3, flat).into_pyarray(py)
     }
 
     /// Triangles given to the constructor.

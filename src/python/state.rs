@@ -289,11 +289,13 @@ impl<'py> In<'py> {
     }
 }
 
+/// The name of `obj`'s type, for error messages; a type whose name cannot be read is named
+/// "an object" (the message then still says which key was wrong).
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
-    obj.get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "an object".into())
+    match obj.get_type().name() {
+        Ok(n) => n.to_string(),
+        Err(_) => "an object".into(),
+    }
 }
 
 /// A float's bits for hashing, consistent with `==` on the float and on its dict value

@@ -148,10 +148,7 @@ pub fn check_finite(v: &[f64], what: &str) -> PyResult<()> {
 
 /// `(N, 2)` array from 2D vectors.
 pub fn vec2_array<'py>(py: Python<'py>, v: &[Vec2]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
-    // the shape always matches the buffer length
-    Array2::from_shape_vec((v.len(), 2), flat)
-        .unwrap_or_else(|_| Array2::zeros((0, 2)))
+    Array2::from_shape_fn((v.len(), 2), |(i, j)| if j == 0 { v[i].x } else { v[i].y })
         .into_pyarray(py)
 }
 
@@ -165,16 +162,25 @@ pub fn floats<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
     v.into_pyarray(py)
 }
 
-/// Row-major `(rows, cols)` array from a flat buffer.
+/// Row-major `(rows, cols)` array from a flat buffer of `rows · cols` values (every caller
+/// builds it so; a buffer of another length is a bug and panics).
 pub fn matrix<'py>(
     py: Python<'py>,
     rows: usize,
     cols: usize,
     flat: Vec<f64>,
 ) -> Bound<'py, PyArray2<f64>> {
-    Array2::from_shape_vec((rows, cols), flat)
-        .unwrap_or_else(|_| Array2::zeros((0, cols)))
-        .into_pyarray(py)
+    shaped(rows, cols, flat).into_pyarray(py)
+}
+
+/// A flat row-major buffer as a `(rows, cols)` array; panics unless it holds `rows · cols`
+/// values.
+pub fn shaped<T>(rows: usize, cols: usize, flat: Vec<T>) -> Array2<T> {
+    let n = flat.len();
+    match Array2::from_shape_vec((rows, cols), flat) {
+        Ok(a) => a,
+        Err(_) => panic!("{n} values do not fill a ({rows}, {cols}) array"),
+    }
 }
 
 /// Points as 2D vectors.
