@@ -267,3 +267,14 @@ def test_camera_model_back_projection():
         cam.frame(-1.0)
     with pytest.raises(gr.InvalidInputError, match="fx"):
         gr.CameraModel(0.0, 1.0, 0.0, 0.0)
+
+
+def test_negative_adaptive_window_is_refused_by_its_value():
+    mask = np.zeros((40, 60), bool)
+    mask[10:30, 15:45] = True
+    grey = np.where(mask, 200, 30).astype(np.uint8)
+    for image in (grey, mask):
+        with pytest.raises(gr.InvalidInputError, match="adaptive_window: must be at least 3 pixels, got -4"):
+            gr.plan_image(image, gr.Gripper(90.0, 5.0), adaptive_window=-4)
+    with pytest.raises(gr.InvalidInputError, match="got -4"):
+        gr.grey_levels(grey, adaptive_window=-4)

@@ -108,17 +108,26 @@ fn non_negative(v: i64, name: &str) -> PyResult<usize> {
     usize::try_from(v).map_err(|_| input_error(format!("{name}: must be >= 0, got {v}")))
 }
 
-/// The segmentation keywords.
+/// The segmentation keywords. A negative `adaptive_window` is refused as the core refuses
+/// any window below 3 pixels.
 pub fn segmentation(
     threshold: Option<f64>,
     bright_object: Option<bool>,
     adaptive_window: Option<i64>,
 ) -> PyResult<Segmentation> {
+    let adaptive_window = match adaptive_window {
+        None => None,
+        Some(w) => Some(usize::try_from(w).map_err(|_| {
+            crate::Error::param(
+                "adaptive_window",
+                format!("must be at least 3 pixels, got {w}"),
+            )
+        })?),
+    };
     Ok(Segmentation {
         threshold,
         bright_object,
-        // a negative window is refused by the core like any window below 3
-        adaptive_window: adaptive_window.map(|w| usize::try_from(w).unwrap_or(0)),
+        adaptive_window,
     })
 }
 
