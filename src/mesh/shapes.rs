@@ -265,14 +265,17 @@ pub fn spiky_sphere(
     Mesh::new(v, f)
 }
 
+/// The most lumps [`lumpy_sphere`] takes (each costs a pass over the vertices).
+pub const MAX_LUMPS: usize = 10_000;
+
 /// A lumpy sphere: radius `radius · (1 + Σ a_k exp(−|u − c_k|² / 2σ_k²))` over directions
 /// `u`, with `lumps` bumps and dents at random centres `c_k`, widths `σ_k ∈ [0.25, 0.6]` and
 /// heights `a_k` uniform in `[−amplitude, amplitude]` (the radius is kept above 0.2 ·
 /// radius). Non-convex for large enough amplitudes.
 ///
 /// # Errors
-/// [`Error::Parameter`] for a non-positive radius, a negative or non-finite amplitude, or
-/// `frequency` outside `1..=400`.
+/// [`Error::Parameter`] for a non-positive radius, a negative or non-finite amplitude,
+/// `frequency` outside `1..=400`, or more than [`MAX_LUMPS`] lumps.
 pub fn lumpy_sphere(
     radius: f64,
     frequency: usize,
@@ -282,6 +285,12 @@ pub fn lumpy_sphere(
 ) -> Result<Mesh> {
     positive("radius", radius)?;
     frequency_ok(frequency)?;
+    if lumps > MAX_LUMPS {
+        return Err(Error::param(
+            "lumps",
+            format!("at most {MAX_LUMPS}, got {lumps}"),
+        ));
+    }
     if !(amplitude >= 0.0 && amplitude.is_finite()) {
         return Err(Error::param(
             "amplitude",
@@ -457,6 +466,13 @@ pub fn cuboid(a: f64, b: f64, c: f64) -> Result<Mesh> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lumps_are_capped() {
+        assert!(lumpy_sphere(1.0, 2, MAX_LUMPS, 0.1, 0).is_ok());
+        let e = lumpy_sphere(1.0, 2, MAX_LUMPS + 1, 0.1, 0).unwrap_err();
+        assert!(e.to_string().contains("at most 10000, got 10001"), "{e}");
+    }
 
     #[test]
     fn closed_outward_and_counted() {

@@ -1068,8 +1068,12 @@ pub fn shape_lumpy_sphere(
 ) -> PyResult<PyMesh> {
     let f = count(frequency, "frequency")?;
     let l = count(lumps, "lumps")?;
-    if l > 10_000 {
-        return Err(input_error(format!("lumps: at most 10000, got {l}")));
+    // the core's cap, checked first to keep the bindings' message
+    if l > shapes::MAX_LUMPS {
+        return Err(input_error(format!(
+            "lumps: at most {}, got {l}",
+            shapes::MAX_LUMPS
+        )));
     }
     mesh_out(py, || shapes::lumpy_sphere(radius, f, l, amplitude, seed))
 }
