@@ -3,8 +3,8 @@
 use super::contour::PyContour;
 use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, shaped, vec2_array};
 use super::errors::{input_error, to_pyerr};
+use super::grasp2d::PyGrasp2D;
 use super::grasp3d::PyContacts3D;
-use super::plan::PyGrasp2D;
 use super::state::{self, In, Out};
 use crate::geometry::Vec3;
 use crate::mesh::{shapes, silhouette, Mesh, Silhouette};

@@ -1,14 +1,16 @@
 //! PyO3 bindings: thin wrappers that validate, convert and call the core, with the GIL
-//! released around every non-trivial call.
+//! released around every non-trivial call. One file or folder per stage of the core, of the
+//! same name; `convert` (arguments in, arrays out), `errors` and `state` (`to_dict` and
+//! `from_dict`) serve them all.
 
 mod contour;
 mod convert;
 mod errors;
-mod frame;
+mod grasp2d;
 mod grasp3d;
+mod gripper;
 mod mesh;
-mod plan;
-mod rgbd;
+mod pipeline;
 mod rotation;
 mod state;
 mod vision;
@@ -20,26 +22,26 @@ use pyo3::prelude::*;
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<contour::PyContour>()?;
-    m.add_class::<contour::PyGripper>()?;
-    m.add_class::<plan::PyGrasp2D>()?;
-    m.add_class::<plan::PyPlan2D>()?;
+    m.add_class::<gripper::PyGripper>()?;
+    m.add_class::<grasp2d::PyGrasp2D>()?;
+    m.add_class::<grasp2d::PyPlan2D>()?;
     m.add_class::<grasp3d::PyContacts3D>()?;
-    m.add_function(wrap_pyfunction!(plan::plan_2d_py, m)?)?;
-    m.add_function(wrap_pyfunction!(plan::plan_2d_batch_py, m)?)?;
-    m.add_function(wrap_pyfunction!(plan::algorithm1_py, m)?)?;
-    m.add_function(wrap_pyfunction!(plan::min_triangle_on_lines_py, m)?)?;
-    m.add_function(wrap_pyfunction!(plan::translational_escape_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp2d::plan_2d_py, m)?)?;
+    m.add_function(wrap_pyfunction!(pipeline::batch::plan_2d_batch_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp2d::algorithm1_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp2d::min_triangle_on_lines_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp2d::translational_escape_py, m)?)?;
     m.add_class::<vision::PyCameraModel>()?;
     m.add_class::<vision::PyImageObject>()?;
     m.add_function(wrap_pyfunction!(vision::objects_from_mask_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::objects_from_image_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::objects_from_labels_py, m)?)?;
-    m.add_class::<frame::PyFrame>()?;
-    m.add_class::<frame::PyFramePlan>()?;
-    m.add_class::<frame::PyRejected>()?;
-    m.add_function(wrap_pyfunction!(rgbd::render_rgbd_py, m)?)?;
-    m.add_function(wrap_pyfunction!(vision::plan_image_py, m)?)?;
-    m.add_function(wrap_pyfunction!(vision::plan_image_batch_py, m)?)?;
+    m.add_class::<vision::frame::PyFrame>()?;
+    m.add_class::<pipeline::frame::PyFramePlan>()?;
+    m.add_class::<vision::frame::PyRejected>()?;
+    m.add_function(wrap_pyfunction!(pipeline::rgbd_camera::render_rgbd_py, m)?)?;
+    m.add_function(wrap_pyfunction!(pipeline::image::plan_image_py, m)?)?;
+    m.add_function(wrap_pyfunction!(pipeline::image::plan_image_batch_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::grey_levels_py, m)?)?;
     m.add_class::<rotation::PyRotationSettings>()?;
     m.add_class::<rotation::PyRotationStep>()?;

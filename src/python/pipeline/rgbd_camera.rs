@@ -1,9 +1,9 @@
 //! The simulated RGB-D camera for Python: grey and depth images of a mesh.
 
-use super::convert::detach;
-use super::mesh::{rotation_arg, PyMesh};
-use super::vision::PyCameraModel;
 use crate::pipeline::{render_rgbd, RgbdOptions};
+use crate::python::convert::detach;
+use crate::python::mesh::{rotation_arg, PyMesh};
+use crate::python::vision::PyCameraModel;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
