@@ -11,7 +11,6 @@ mod grasp3d;
 mod gripper;
 mod mesh;
 mod pipeline;
-mod rotation;
 mod state;
 mod vision;
 
@@ -43,17 +42,22 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pipeline::image::plan_image_py, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::image::plan_image_batch_py, m)?)?;
     m.add_function(wrap_pyfunction!(vision::grey_levels_py, m)?)?;
-    m.add_class::<rotation::PyRotationSettings>()?;
-    m.add_class::<rotation::PyRotationStep>()?;
-    m.add_function(wrap_pyfunction!(rotation::grasp_matrix_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::normal_matrix_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::contact_matrix_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::contact_rows_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::direction_rows_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::equality_rows_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::rotation_step_py, m)?)?;
-    m.add_function(wrap_pyfunction!(rotation::delta_gradient_py, m)?)?;
+    m.add_class::<grasp3d::rotation::PyRotationSettings>()?;
+    m.add_class::<grasp3d::rotation::PyRotationStep>()?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::grasp_matrix_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::normal_matrix_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::contact_matrix_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::contact_rows_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::direction_rows_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::equality_rows_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::rotation_step_py, m)?)?;
+    m.add_function(wrap_pyfunction!(grasp3d::rotation::delta_gradient_py, m)?)?;
     mesh::register(m)?;
+    m.add_function(wrap_pyfunction!(pipeline::contacts::contacts_3d_py, m)?)?;
+    m.add_function(wrap_pyfunction!(
+        pipeline::contacts::contacts_at_depths_py,
+        m
+    )?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // the planner's defaults, for the Python functions that pass them on (the compiled
     // signatures spell them out; tests/python/test_docstrings.py checks they agree)

@@ -2,7 +2,7 @@
 //! (the one dtype dispatch of the bindings), and the image functions' keywords as the
 //! core's [`VisionOptions`] and [`Segmentation`].
 
-use super::{as_array, detach};
+use super::{as_array, count, detach};
 use crate::python::errors::input_error;
 use crate::spline::FitOptions;
 use crate::vision::{AnyImage, ImageView, PixelFrame, Segmentation, VisionOptions};
@@ -81,7 +81,7 @@ impl VisionArgs {
     pub fn options(&self) -> PyResult<VisionOptions> {
         let control_points = match self.control_points {
             None => None,
-            Some(m) => Some(non_negative(m, "control_points")?),
+            Some(m) => Some(count(m, "control_points")?),
         };
         let frame = PixelFrame {
             origin: self.origin.map_or([0.0, 0.0], |o| [o.0, o.1]),
@@ -95,17 +95,13 @@ impl VisionArgs {
                 smoothing: self.smoothing,
                 ..FitOptions::default()
             },
-            min_area: non_negative(self.min_area, "min_area")?,
+            min_area: count(self.min_area, "min_area")?,
             allow_border: self.allow_border,
-            max_points: non_negative(self.max_points, "max_points")?,
+            max_points: count(self.max_points, "max_points")?,
             split_touching: self.split_touching,
             split_ratio: self.split_ratio,
         })
     }
-}
-
-fn non_negative(v: i64, name: &str) -> PyResult<usize> {
-    usize::try_from(v).map_err(|_| input_error(format!("{name}: must be >= 0, got {v}")))
 }
 
 /// The segmentation keywords. A negative `adaptive_window` is refused as the core refuses

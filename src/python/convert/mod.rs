@@ -136,6 +136,11 @@ pub fn scalar_or_vector(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<f64
     Ok((v.map_err(|e| input_error(format!("{what}: {e}")))?, false))
 }
 
+/// A count given as a Python int (of any size): a negative one is an InvalidInputError.
+pub fn count(v: i64, name: &str) -> PyResult<usize> {
+    usize::try_from(v).map_err(|_| input_error(format!("{name}: must be >= 0, got {v}")))
+}
+
 /// Rejects NaN and infinity in parameters.
 pub fn check_finite(v: &[f64], what: &str) -> PyResult<()> {
     match v.iter().position(|x| !x.is_finite()) {

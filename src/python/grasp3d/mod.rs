@@ -1,4 +1,7 @@
-//! 3D contacts for Python.
+//! 3D contacts for Python; `rotation`: the grasp matrices, the rotation programme and the
+//! slope of δ.
+
+pub(crate) mod rotation;
 
 use super::convert::{fixed_rows, matrix, vec2};
 use super::state::{self, In, Out};

@@ -1,9 +1,6 @@
 //! Grasp and contact matrices, the rotation programme and the slope of δ for Python.
 
-use super::convert::{check_finite, detach, floats, matrix, rows, scalar_or_vector};
-use super::errors::input_error;
-use super::grasp3d::PyContacts3D;
-use super::state::{self, In, Out};
+use super::PyContacts3D;
 use crate::geometry::Vec3;
 use crate::grasp3d::matrices::{
     contact_matrix, contact_rows, direction_rows, equality_rows, grasp_matrix, normal_matrix,
@@ -13,6 +10,9 @@ use crate::grasp3d::{
     delta_gradient, Closing, RotationOptions, RotationSolver, RotationStatus, RotationStep,
     SolverSettings, TwistOrigin,
 };
+use crate::python::convert::{check_finite, detach, floats, matrix, rows, scalar_or_vector};
+use crate::python::errors::input_error;
+use crate::python::state::{self, In, Out};
 use nalgebra::{Dim, Matrix, RawStorage};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;

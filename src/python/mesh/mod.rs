@@ -1,14 +1,16 @@
-//! `Mesh`, `Silhouette`, `silhouette`, `contacts_3d` and the procedural shapes for Python.
+//! `Mesh`, `Silhouette`, `silhouette` and `check_rotation` for Python; `shapes`: the
+//! procedural shapes.
+
+pub(crate) mod shapes;
 
 use super::contour::PyContour;
-use super::convert::{as_array, detach, fixed_rows, floats, matrix, rows, shaped, vec2_array};
+use super::convert::{
+    as_array, count, detach, fixed_rows, floats, matrix, rows, shaped, vec2_array,
+};
 use super::errors::{input_error, to_pyerr};
-use super::grasp2d::PyGrasp2D;
-use super::grasp3d::PyContacts3D;
 use super::state::{self, In, Out};
 use crate::geometry::Vec3;
-use crate::mesh::{shapes, silhouette, Mesh, Silhouette};
-use crate::pipeline::contacts_3d;
+use crate::mesh::{silhouette, Mesh, Silhouette};
 use crate::spline::FitOptions;
 use nalgebra::Matrix3;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
@@ -54,10 +56,6 @@ fn int_rows3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[i64; 3]>> {
 pub(crate) fn rotation_arg(obj: &Bound<'_, PyAny>) -> PyResult<Matrix3<f64>> {
     let r = fixed_rows::<3, 3>(obj, "rotation")?;
     Ok(Matrix3::from_fn(|i, j| r[i][j]))
-}
-
-fn count(v: i64, name: &str) -> PyResult<usize> {
-    usize::try_from(v).map_err(|_| input_error(format!("{name}: must be >= 0, got {v}")))
 }
 
 /// A triangle mesh: vertices (V, 3) and triangles (F, 3), in the object frame.
@@ -823,379 +821,18 @@ pub fn check_rotation_py<'py>(
     ))
 }
 
-/// Three 3D contacts of a grasp planned on the silhouette's contour.
-///
-/// Each contact is the rim point above the 2D contact (its depth along Z_g from the
-/// silhouette), with the horizontal 2D normal and the direction from the finger toward the
-/// grasp centre; the grasp's centre and δ are kept.
-///
-/// Parameters
-/// ----------
-/// grasp : Grasp2D
-///     A grasp planned on ``silhouette.contour()`` (gripper-plane coordinates).
-/// silhouette : Silhouette
-///     The view the grasp was planned on.
-///
-/// Returns
-/// -------
-/// Contacts3D
-///     The contacts F1, F2, F3 in the gripper frame.
-///
-/// Raises
-/// ------
-/// ContactError
-///     A contact far from the outline (a grasp of another view), or degenerate contacts.
-///
-/// Examples
-/// --------
-/// >>> import numpy as np, graspar_rs as gr
-/// >>> view = gr.silhouette(gr.shapes.ellipsoid(3.0, 2.0, 1.5), np.eye(3))
-/// >>> grasp = gr.plan_2d(view.contour(), gr.Gripper(4.0, 0.5)).best
-/// >>> contacts = gr.contacts_3d(grasp, view)
-/// >>> contacts.points.shape, round(contacts.delta, 3) == round(grasp.delta, 3)
-/// ((3, 3), True)
-#[pyfunction]
-#[pyo3(name = "contacts_3d")]
-pub fn contacts_3d_py(
-    py: Python<'_>,
-    grasp: &PyGrasp2D,
-    silhouette: &PySilhouette,
-) -> PyResult<PyContacts3D> {
-    let (g, s) = (&grasp.inner, &silhouette.inner);
-    let inner = detach(py, || contacts_3d(g, s))?;
-    Ok(PyContacts3D { inner })
-}
-
-/// Three 3D contacts of a grasp at given rim depths (from a depth camera, say).
-///
-/// The lift of :func:`contacts_3d` with the depths given instead of read from a
-/// silhouette: points ``(x_i, y_i, z_i)`` with ``(x_i, y_i)`` the grasp's contacts,
-/// horizontal inward normals, horizontal directions from each finger toward the grasp
-/// centre; the grasp's centre and δ are kept.
-///
-/// Parameters
-/// ----------
-/// grasp : Grasp2D
-///     The grasp.
-/// depths : array_like, shape (3,)
-///     Rim depth z of the contacts F1, F2, F3 along Z_g, in the grasp's units.
-///
-/// Returns
-/// -------
-/// Contacts3D
-///     The contacts in the gripper frame.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     Not three depths, or a NaN or infinite one.
-/// ContactError
-///     Degenerate contacts.
-///
-/// Examples
-/// --------
-/// >>> import numpy as np, graspar_rs as gr
-/// >>> t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
-/// >>> grasp = gr.plan_2d(gr.Contour.from_points(np.c_[2 * np.cos(t), 1.4 * np.sin(t)]), gr.Gripper(3.0, 0.5)).best
-/// >>> gr.contacts_at_depths(grasp, [0.1, 0.2, 0.3]).points[:, 2].tolist()
-/// [0.1, 0.2, 0.3]
-#[pyfunction]
-#[pyo3(name = "contacts_at_depths")]
-pub fn contacts_at_depths_py(
-    grasp: &PyGrasp2D,
-    depths: &Bound<'_, PyAny>,
-) -> PyResult<PyContacts3D> {
-    let (z, _) = super::convert::scalar_or_vector(depths, "depths")?;
-    let z: [f64; 3] = z.as_slice().try_into().map_err(|_| {
-        input_error(format!(
-            "depths: expected the 3 rim depths of the contacts F1, F2, F3, got {}",
-            z.len()
-        ))
-    })?;
-    let inner = crate::pipeline::contacts_at_depths(&grasp.inner, z)?;
-    Ok(PyContacts3D { inner })
-}
-
-fn mesh_out(py: Python<'_>, f: impl FnOnce() -> crate::Result<Mesh> + Send) -> PyResult<PyMesh> {
-    Ok(PyMesh {
-        inner: detach(py, f)?,
-    })
-}
-
-/// Geodesic sphere: an icosahedron with each face cut into ``frequency**2`` triangles.
-///
-/// Parameters
-/// ----------
-/// radius : float, default 1.0
-///     Sphere radius; every vertex is on the sphere.
-/// frequency : int, default 8
-///     Subdivision; ``20 * frequency**2`` triangles.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh centred at the origin.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A radius that is not finite and positive, or a frequency out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.icosphere(1.0, frequency=4).faces.shape
-/// (320, 3)
-#[pyfunction]
-#[pyo3(signature = (radius=1.0, frequency=8))]
-pub fn shape_icosphere(py: Python<'_>, radius: f64, frequency: i64) -> PyResult<PyMesh> {
-    let f = count(frequency, "frequency")?;
-    mesh_out(py, || shapes::icosphere(radius, f))
-}
-
-/// Ellipsoid ``(x/a)**2 + (y/b)**2 + (z/c)**2 = 1``, every vertex on the surface.
-///
-/// Parameters
-/// ----------
-/// a, b, c : float
-///     Semi-axes along x, y, z.
-/// frequency : int, default 8
-///     Subdivision of the underlying geodesic sphere.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh centred at the origin.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A semi-axis that is not finite and positive, or a frequency out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> round(gr.shapes.ellipsoid(3.0, 2.0, 1.5).size, 2)
-/// 3.91
-#[pyfunction]
-#[pyo3(signature = (a, b, c, frequency=8))]
-pub fn shape_ellipsoid(py: Python<'_>, a: f64, b: f64, c: f64, frequency: i64) -> PyResult<PyMesh> {
-    let f = count(frequency, "frequency")?;
-    mesh_out(py, || shapes::ellipsoid(a, b, c, f))
-}
-
-/// Jagged, non-convex sphere: each vertex moved radially by a factor uniform in ``[1 - noise, 1 + noise]``.
-///
-/// Parameters
-/// ----------
-/// radius : float, default 1.0
-///     Mean radius.
-/// frequency : int, default 8
-///     Subdivision of the geodesic sphere.
-/// noise : float, default 0.2
-///     Relative radial noise, in [0, 0.9].
-/// seed : int, default 0
-///     Seed of the noise; equal seeds give equal meshes.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A parameter out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.noisy_sphere(10.0, 4, 0.2, seed=3).is_closed
-/// True
-#[pyfunction]
-#[pyo3(signature = (radius=1.0, frequency=8, noise=0.2, seed=0))]
-pub fn shape_noisy_sphere(
-    py: Python<'_>,
-    radius: f64,
-    frequency: i64,
-    noise: f64,
-    seed: u64,
-) -> PyResult<PyMesh> {
-    let f = count(frequency, "frequency")?;
-    mesh_out(py, || shapes::noisy_sphere(radius, f, noise, seed))
-}
-
-/// Lumpy sphere: Gaussian bumps and dents at random places.
-///
-/// Parameters
-/// ----------
-/// radius : float, default 1.0
-///     Radius of the sphere before the lumps.
-/// frequency : int, default 16
-///     Subdivision of the geodesic sphere.
-/// lumps : int, default 8
-///     Number of bumps and dents.
-/// amplitude : float, default 0.4
-///     Largest height of a lump, relative to the radius; non-convex for large enough
-///     amplitudes.
-/// seed : int, default 0
-///     Seed of the lumps.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A parameter out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.lumpy_sphere(1.0, 8).faces.shape
-/// (1280, 3)
-#[pyfunction]
-#[pyo3(signature = (radius=1.0, frequency=16, lumps=8, amplitude=0.4, seed=0))]
-pub fn shape_lumpy_sphere(
-    py: Python<'_>,
-    radius: f64,
-    frequency: i64,
-    lumps: i64,
-    amplitude: f64,
-    seed: u64,
-) -> PyResult<PyMesh> {
-    let f = count(frequency, "frequency")?;
-    let l = count(lumps, "lumps")?;
-    // the core's cap, checked first to keep the bindings' message
-    if l > shapes::MAX_LUMPS {
-        return Err(input_error(format!(
-            "lumps: at most {}, got {l}",
-            shapes::MAX_LUMPS
-        )));
-    }
-    mesh_out(py, || shapes::lumpy_sphere(radius, f, l, amplitude, seed))
-}
-
-/// Crushed-rock-like convex polyhedron: the convex hull of random points.
-///
-/// Parameters
-/// ----------
-/// radius : float, default 1.0
-///     Size of the flattened ellipsoidal shell the points are drawn in.
-/// points : int, default 64
-///     Number of random points (the hull keeps some of them).
-/// seed : int, default 0
-///     Seed of the points.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed convex mesh.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A parameter out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.rock(1.0, 64, seed=0).is_closed
-/// True
-#[pyfunction]
-#[pyo3(signature = (radius=1.0, points=64, seed=0))]
-pub fn shape_rock(py: Python<'_>, radius: f64, points: i64, seed: u64) -> PyResult<PyMesh> {
-    let n = count(points, "points")?;
-    mesh_out(py, || shapes::rock(radius, n, seed))
-}
-
-/// The paper's cone-like mineral: a cone with a rounded tip.
-///
-/// The cone stands on z = 0 along +z; its tip is rounded by a sphere of ``tip_radius``
-/// tangent to the side.
-///
-/// Parameters
-/// ----------
-/// radius : float, default 1.0
-///     Radius of the base.
-/// height : float, default 2.0
-///     Height of the cone before rounding.
-/// tip_radius : float, default 0.2
-///     Radius of the sphere rounding the tip.
-/// segments : int, default 48
-///     Segments around the axis.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     A parameter out of range.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.mineral_cone(1.0, 2.0, 0.2, 48).is_closed
-/// True
-#[pyfunction]
-#[pyo3(signature = (radius=1.0, height=2.0, tip_radius=0.2, segments=48))]
-pub fn shape_mineral_cone(
-    py: Python<'_>,
-    radius: f64,
-    height: f64,
-    tip_radius: f64,
-    segments: i64,
-) -> PyResult<PyMesh> {
-    let s = count(segments, "segments")?;
-    mesh_out(py, || shapes::mineral_cone(radius, height, tip_radius, s))
-}
-
-/// Box with edge lengths ``a x b x c`` centred at the origin (12 triangles).
-///
-/// Parameters
-/// ----------
-/// a, b, c : float
-///     Edge lengths along x, y, z.
-///
-/// Returns
-/// -------
-/// Mesh
-///     A closed mesh of 8 vertices and 12 triangles.
-///
-/// Raises
-/// ------
-/// InvalidInputError
-///     An edge length that is not finite and positive.
-///
-/// Examples
-/// --------
-/// >>> import graspar_rs as gr
-/// >>> gr.shapes.cuboid(1.0, 2.0, 3.0).volume
-/// 6.0
-#[pyfunction]
-pub fn shape_cuboid(py: Python<'_>, a: f64, b: f64, c: f64) -> PyResult<PyMesh> {
-    mesh_out(py, || shapes::cuboid(a, b, c))
-}
-
 /// Registers the mesh classes and functions.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyMesh>()?;
     m.add_class::<PySilhouette>()?;
     m.add_function(wrap_pyfunction!(silhouette_py, m)?)?;
     m.add_function(wrap_pyfunction!(check_rotation_py, m)?)?;
-    m.add_function(wrap_pyfunction!(contacts_3d_py, m)?)?;
-    m.add_function(wrap_pyfunction!(contacts_at_depths_py, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_icosphere, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_ellipsoid, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_noisy_sphere, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_lumpy_sphere, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_rock, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_mineral_cone, m)?)?;
-    m.add_function(wrap_pyfunction!(shape_cuboid, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_icosphere, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_ellipsoid, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_noisy_sphere, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_lumpy_sphere, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_rock, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_mineral_cone, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::shape_cuboid, m)?)?;
     Ok(())
 }
