@@ -6,8 +6,8 @@ use crate::python::errors::input_error;
 use crate::python::grasp2d::PyPlan2D;
 use crate::python::gripper::PyGripper;
 use crate::python::state::{self, In, Out};
-use crate::python::vision::frame::{rejected_dict, rejected_from, PyFrame, PyRejected};
-use crate::python::vision::{image_object_dict, image_object_from, PyImageObject};
+use crate::python::vision::frame::{PyFrame, PyRejected, Regions};
+use crate::python::vision::PyImageObject;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -88,16 +88,11 @@ impl PyFramePlan {
     /// >>> sorted(result.to_dict())
     /// ['errors', 'objects', 'plans', 'rejected', 'type', 'version']
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let objects = self
-            .objects
-            .iter()
-            .map(|o| image_object_dict(py, &o.get().inner))
-            .collect::<PyResult<Vec<_>>>()?;
-        let rejected = self
-            .rejected
-            .iter()
-            .map(|r| rejected_dict(py, &r.get().inner))
-            .collect::<PyResult<Vec<_>>>()?;
+        let (objects, rejected) = Regions::dicts(
+            py,
+            self.objects.iter().map(|o| &o.get().inner),
+            self.rejected.iter().map(|r| &r.get().inner),
+        )?;
         let plans = self
             .plans
             .iter()
@@ -143,23 +138,8 @@ impl PyFramePlan {
     #[staticmethod]
     fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
         let d = In::new(state, "FramePlan")?;
-        let objects = d
-            .list("objects")?
-            .iter()
-            .map(|o| Py::new(py, PyImageObject::new(py, image_object_from(o)?)?))
-            .collect::<PyResult<Vec<_>>>()?;
-        let rejected = d
-            .list("rejected")?
-            .iter()
-            .map(|r| {
-                Py::new(
-                    py,
-                    PyRejected {
-                        inner: rejected_from(r)?,
-                    },
-                )
-            })
-            .collect::<PyResult<Vec<_>>>()?;
+        let (objects, rejected) = Regions::from(&d)?;
+        let (objects, rejected) = Regions::wrap(py, objects.into_iter(), rejected.into_iter())?;
         let plans = d
             .list("plans")?
             .iter()

@@ -5,6 +5,7 @@ use super::{image_object_dict, image_object_from, PyImageObject};
 use crate::python::gripper::PyGripper;
 use crate::python::pipeline::frame::{plan_frame, PyFramePlan};
 use crate::python::state::{self, In, Out};
+use crate::vision::ImageObject;
 use crate::vision::{Frame, GreyLevels, Rejected, Rejection};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -30,7 +31,7 @@ pub struct PyRejected {
     pub(crate) inner: Rejected,
 }
 
-pub(crate) fn rejected_dict<'py>(py: Python<'py>, r: &Rejected) -> PyResult<Bound<'py, PyDict>> {
+fn rejected_dict<'py>(py: Python<'py>, r: &Rejected) -> PyResult<Bound<'py, PyDict>> {
     let out = Out::new(py, "Rejected")?
         .set("reason", r.reason.kind())?
         .set("pixel_area", r.pixel_area)?
@@ -51,7 +52,7 @@ pub(crate) fn rejected_dict<'py>(py: Python<'py>, r: &Rejected) -> PyResult<Boun
     .done())
 }
 
-pub(crate) fn rejected_from(state: &Bound<'_, PyAny>) -> PyResult<Rejected> {
+fn rejected_from(state: &Bound<'_, PyAny>) -> PyResult<Rejected> {
     let d = In::new(state, "Rejected")?;
     let reason = match d.string("reason")?.as_str() {
         "too_small" => Rejection::TooSmall {
@@ -235,21 +236,68 @@ pub struct PyFrame {
 
 impl PyFrame {
     pub(crate) fn new(py: Python<'_>, inner: Frame) -> PyResult<Self> {
-        let objects = inner
-            .objects
-            .iter()
-            .map(|o| Py::new(py, PyImageObject::new(py, o.clone())?))
-            .collect::<PyResult<Vec<_>>>()?;
-        let rejected = inner
-            .rejected
-            .iter()
-            .map(|r| Py::new(py, PyRejected { inner: r.clone() }))
-            .collect::<PyResult<Vec<_>>>()?;
+        let (objects, rejected) = Regions::wrap(
+            py,
+            inner.objects.iter().cloned(),
+            inner.rejected.iter().cloned(),
+        )?;
         Ok(Self {
             inner,
             objects,
             rejected,
         })
+    }
+}
+
+/// The objects and rejected regions that a `Frame` and a `FramePlan` hold and save alike.
+pub(crate) struct Regions;
+
+impl Regions {
+    /// As Python objects.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn wrap(
+        py: Python<'_>,
+        objects: impl Iterator<Item = ImageObject>,
+        rejected: impl Iterator<Item = Rejected>,
+    ) -> PyResult<(Vec<Py<PyImageObject>>, Vec<Py<PyRejected>>)> {
+        let objects = objects
+            .map(|o| Py::new(py, PyImageObject::new(py, o)?))
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = rejected
+            .map(|r| Py::new(py, PyRejected { inner: r }))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok((objects, rejected))
+    }
+
+    /// Their `to_dict` entries: the lists under "objects" and "rejected".
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn dicts<'a, 'py>(
+        py: Python<'py>,
+        objects: impl Iterator<Item = &'a ImageObject>,
+        rejected: impl Iterator<Item = &'a Rejected>,
+    ) -> PyResult<(Vec<Bound<'py, PyDict>>, Vec<Bound<'py, PyDict>>)> {
+        let objects = objects
+            .map(|o| image_object_dict(py, o))
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = rejected
+            .map(|r| rejected_dict(py, r))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok((objects, rejected))
+    }
+
+    /// Read back from a saved dict's "objects" and "rejected".
+    pub(crate) fn from(d: &In<'_>) -> PyResult<(Vec<ImageObject>, Vec<Rejected>)> {
+        let objects = d
+            .list("objects")?
+            .iter()
+            .map(image_object_from)
+            .collect::<PyResult<Vec<_>>>()?;
+        let rejected = d
+            .list("rejected")?
+            .iter()
+            .map(rejected_from)
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok((objects, rejected))
     }
 }
 
@@ -349,16 +397,7 @@ impl PyFrame {
     /// ['height', 'levels', 'objects', 'rejected', 'type', 'version', 'width']
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let f = &self.inner;
-        let objects = f
-            .objects
-            .iter()
-            .map(|o| image_object_dict(py, o))
-            .collect::<PyResult<Vec<_>>>()?;
-        let rejected = f
-            .rejected
-            .iter()
-            .map(|r| rejected_dict(py, r))
-            .collect::<PyResult<Vec<_>>>()?;
+        let (objects, rejected) = Regions::dicts(py, f.objects.iter(), f.rejected.iter())?;
         let levels = match f.levels {
             None => None,
             Some(l) => Some(
@@ -411,16 +450,7 @@ impl PyFrame {
     #[staticmethod]
     fn from_dict(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
         let d = In::new(state, "Frame")?;
-        let objects = d
-            .list("objects")?
-            .iter()
-            .map(image_object_from)
-            .collect::<PyResult<Vec<_>>>()?;
-        let rejected = d
-            .list("rejected")?
-            .iter()
-            .map(rejected_from)
-            .collect::<PyResult<Vec<_>>>()?;
+        let (objects, rejected) = Regions::from(&d)?;
         let levels = match d.optional("levels")? {
             None => None,
             Some(l) => {
