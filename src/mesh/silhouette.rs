@@ -350,13 +350,17 @@ fn silhouette_walked_from(
             -s
         }
     };
-    let mut edge_of: Vec<u32> = Vec::new();
-    for &[e, f1, f2] in &topo.pairs {
-        let (a, b) = (side(f1), side(f2));
-        // both sides covered (a = -b != 0), or neither triangle counts
-        if a != -b {
-            edge_of.push(e);
+    let mut edge_of: Vec<u32> = Vec::with_capacity(topo.pairs.len() / 2 + topo.others.len());
+    // both sides covered (a = -b != 0), or neither triangle counts: a + b = 0. A third of
+    // the edges of a rough mesh are candidates, at random: without branches, in blocks
+    let mut block = [0u32; 64];
+    for pairs in topo.pairs.chunks(64) {
+        let mut n = 0;
+        for &[e, f1, f2] in pairs {
+            block[n] = e;
+            n += (side(f1) + side(f2) != 0) as usize;
         }
+        edge_of.extend_from_slice(&block[..n]);
     }
     for &e in &topo.others {
         let (mut left, mut right) = (false, false);
