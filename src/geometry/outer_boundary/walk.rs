@@ -153,6 +153,8 @@ struct SegmentGrid {
     /// widened to `f32` (scans reject by box from contiguous memory)
     ids: Vec<u32>,
     boxes: Vec<[f32; 4]>,
+    /// the four children's lists while a node is split
+    scratch: [Vec<u32>; 4],
 }
 
 /// A quadtree node: the square `[x0, x0 + 2^shift) × [y0, y0 + 2^shift)`, its list
@@ -187,6 +189,13 @@ fn meets_square(
     }
     // the segment is read only past the box test
     let (a, b) = seg();
+    line_meets_square(a, b, x0, y0, w)
+}
+
+/// The second half of [`meets_square`]: whether segment `a b`, whose padded box meets that
+/// of the square, is short or its line comes within [`PAD`] of the square.
+#[inline]
+fn line_meets_square(a: IPoint, b: IPoint, x0: i64, y0: i64, w: i64) -> bool {
     let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
     if dx.abs().max(dy.abs()) <= w as f64 {
         return true;
@@ -355,6 +364,7 @@ impl SegmentGrid {
             // the lists along a walk hold about as many entries as there are segments
             ids: Vec::with_capacity(segs.len()),
             boxes: Vec::with_capacity(segs.len()),
+            scratch: Default::default(),
         })
     }
 
@@ -438,20 +448,97 @@ impl SegmentGrid {
             let qy = ((y - n.y0) >> h).clamp(0, 1);
             let q = (qy * 2 + qx) as usize;
             if n.child[q] == u32::MAX {
-                let (x0, y0, w) = (n.x0 + (qx << h), n.y0 + (qy << h), 1i64 << h);
-                let lo = self.ids.len();
-                for j in n.lo as usize..n.hi as usize {
-                    let (u, bx) = (self.ids[j], self.boxes[j]);
-                    if meets_square(|| segs[u as usize], &bx, x0, y0, w) {
-                        self.ids.push(u);
-                        self.boxes.push(bx);
-                    }
-                }
-                let c = self.push_node((x0, y0, h, n.depth + 1), lo);
-                self.nodes[id].child[q] = c;
+                self.split(segs, id);
             }
             id = self.nodes[id].child[q] as usize;
         }
+    }
+}
+
+impl SegmentGrid {
+    /// The positions in `i0..i1` of the listed segments whose boxes meet the query box
+    /// `[lo, hi]`, into `out[..n]`; returns `n`. Without branches: whether a box is met is
+    /// as good as random along a list.
+    #[inline]
+    fn met(
+        &self,
+        (i0, i1): (usize, usize),
+        lo: [f32; 2],
+        hi: [f32; 2],
+        out: &mut Vec<u32>,
+    ) -> usize {
+        if out.len() < i1 - i0 {
+            out.resize(i1 - i0, 0);
+        }
+        let mut n = 0;
+        for (i, b) in (i0..i1).zip(&self.boxes[i0..i1]) {
+            out[n] = i as u32;
+            n += !box_misses(b, lo, hi) as usize;
+        }
+        n
+    }
+
+    /// Lists the four children of node `id` in one pass over its list: a segment goes to
+    /// the quadrants its padded box meets and, when that is more than one and it is longer
+    /// than a quadrant, whose padded square its line passes within [`PAD`] of (the test of
+    /// [`meets_square`], as the distance of the square's centre from the line).
+    fn split(&mut self, segs: &[(IPoint, IPoint)], id: usize) {
+        let n = self.nodes[id];
+        let h = n.shift - 1;
+        let w = 1i64 << h;
+        let (xm, ym) = (n.x0 + w, n.y0 + w);
+        let (left, right) = ((xm + PAD) as f32, (xm - PAD) as f32);
+        let (below, above) = ((ym + PAD) as f32, (ym - PAD) as f32);
+        let (lo, hi) = (n.lo as usize, n.hi as usize);
+        // positions in the parent's list, per quadrant (written without branches)
+        let mut at = std::mem::take(&mut self.scratch);
+        for q in &mut at {
+            if q.len() < hi - lo {
+                q.resize(hi - lo, 0);
+            }
+        }
+        let mut len = [0usize; 4];
+        // the quadrants' centres and the padded half width
+        let r = (w / 2 + PAD) as f64;
+        let cx = [(n.x0 + w / 2) as f64, (xm + w / 2) as f64];
+        let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
+        for j in lo..hi {
+            let bx = &self.boxes[j];
+            let (l, rt) = (bx[0] <= left, bx[1] >= right);
+            let (b, t) = (bx[2] <= below, bx[3] >= above);
+            let mut m = [b & l, b & rt, t & l, t & rt];
+            if (l & rt) | (b & t) {
+                let (a, e) = segs[self.ids[j] as usize];
+                let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
+                if dx.abs().max(dy.abs()) > w as f64 {
+                    let (ax, ay) = (a[0] as f64, a[1] as f64);
+                    let len = dx.abs() + dy.abs();
+                    for q in 0..4 {
+                        let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
+                        let reach = ux.abs() + uy.abs() + 2.0 * r;
+                        let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
+                        m[q] &= (dx * uy - dy * ux).abs() <= tol;
+                    }
+                }
+            }
+            let k = (j - lo) as u32;
+            for q in 0..4 {
+                at[q][len[q]] = k;
+                len[q] += m[q] as usize;
+            }
+        }
+        for q in 0..4 {
+            let first = self.ids.len();
+            for &k in &at[q][..len[q]] {
+                let j = lo + k as usize;
+                self.ids.push(self.ids[j]);
+                self.boxes.push(self.boxes[j]);
+            }
+            let (qx, qy) = ((q & 1) as i64, (q >> 1) as i64);
+            let c = self.push_node((n.x0 + (qx << h), n.y0 + (qy << h), h, n.depth + 1), first);
+            self.nodes[id].child[q] = c;
+        }
+        self.scratch = at;
     }
 }
 
@@ -598,6 +685,8 @@ struct Walker<'a> {
     tag: u32,
     /// collinear segments met along the current carrier, with their parameter ranges
     collinear: Vec<(u32, Param, Param)>,
+    /// positions in a leaf's list whose boxes meet a query (see [`SegmentGrid::met`])
+    met: Vec<u32>,
 }
 
 /// A vertex of the walk: its origin, exact and approximate positions, the input segments
@@ -632,13 +721,12 @@ impl<'a> Walker<'a> {
         out.clear();
         let mut end: Option<(Origin, IPoint)> = None;
         let mut through: Option<u32> = None;
-        let ((i0, i1), _) = self.grid.leaf(self.segs, approx.x as i64, approx.y as i64);
+        let (range, _) = self.grid.leaf(self.segs, approx.x as i64, approx.y as i64);
         let (lo, hi) = query32(approx, approx);
-        for i in i0..i1 {
-            if box_misses(&self.grid.boxes[i], lo, hi) {
-                continue;
-            }
-            let u = self.grid.ids[i];
+        let mut met = std::mem::take(&mut self.met);
+        let n = self.grid.met(range, lo, hi, &mut met);
+        for &i in &met[..n] {
+            let u = self.grid.ids[i as usize];
             let (c, e) = self.segs[u as usize];
             if !v.on_segment(c, e, approx) {
                 continue;
@@ -667,6 +755,7 @@ impl<'a> Walker<'a> {
                 });
             }
         }
+        self.met = met;
         match (end, through) {
             (Some((o, p)), _) => Some((o, Some(p))),
             (None, Some(u)) => Some((Origin::Cross(u, u), None)),
@@ -697,7 +786,7 @@ impl<'a> Walker<'a> {
         let mut t = car.t.f;
         loop {
             let p = fa + d * t;
-            let ((i0, i1), [x0, y0, w]) = self.grid.leaf(self.segs, p.x as i64, p.y as i64);
+            let (range, [x0, y0, w]) = self.grid.leaf(self.segs, p.x as i64, p.y as i64);
             // where the segment leaves the leaf's square
             let exit_x = if d.x > 0.0 {
                 ((x0 + w) as f64 - fa.x) / d.x
@@ -717,11 +806,10 @@ impl<'a> Walker<'a> {
             // the piece of the carrier in this leaf, up to the best event so far
             let end = fa + d * exit.min(best.f).min(1.0);
             let (lo, hi) = query32(p.inf(&end) - pad, p.sup(&end) + pad);
-            for i in i0..i1 {
-                if box_misses(&self.grid.boxes[i], lo, hi) {
-                    continue;
-                }
-                let u = self.grid.ids[i];
+            let mut met = std::mem::take(&mut self.met);
+            let n = self.grid.met(range, lo, hi, &mut met);
+            for &i in &met[..n] {
+                let u = self.grid.ids[i as usize];
                 if u == car.seg || self.stamp[u as usize] == self.tag {
                     continue;
                 }
@@ -758,6 +846,7 @@ impl<'a> Walker<'a> {
                     best = p;
                 }
             }
+            self.met = met;
             if exit >= 1.0 || best.f + eps < exit {
                 break;
             }
@@ -944,6 +1033,7 @@ pub(crate) fn walk_outer_cycles(
         stamp: vec![0; segs.len()],
         tag: 0,
         collinear: Vec::new(),
+        met: Vec::new(),
     };
     let limit = 16 * segs.len() + 64;
     let mut cycles: Vec<Cycle> = Vec::new();
