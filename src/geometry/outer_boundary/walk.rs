@@ -155,6 +155,8 @@ struct SegmentGrid {
     boxes: Vec<[f32; 4]>,
     /// the four children's lists while a node is split
     scratch: [Vec<u32>; 4],
+    crossing: Vec<u32>,
+    mask: Vec<u8>,
 }
 
 /// A quadtree node: the square `[x0, x0 + 2^shift) × [y0, y0 + 2^shift)`, its list
@@ -319,38 +321,51 @@ impl SegmentGrid {
         };
         let n = coarse.nx * coarse.ny;
         let (nx, cell) = (coarse.nx, 1i64 << shift);
-        // the coarse cell of each short segment's lower left corner; long ones: u32::MAX
-        // (zero-length segments are not listed: no walk meets them)
-        const LONG: u32 = u32::MAX;
-        const NONE: u32 = u32::MAX - 1;
-        let key: Vec<u32> = segs
-            .iter()
-            .map(|(a, b)| {
+        // the coarse cell of each short segment's lower left corner, or row `n` (not
+        // listed there) for the long ones, which go apart, and zero-length ones, which no
+        // walk meets; without branches (long and short ones are mixed at random)
+        let mut start = vec![0u32; n + 2];
+        let mut key: Vec<u32> = Vec::with_capacity(segs.len());
+        let mut long: Vec<u32> = Vec::new();
+        let mut block = [0u32; 64];
+        for (c, chunk) in segs.chunks(64).enumerate() {
+            let mut m = 0;
+            for (i, (a, b)) in chunk.iter().enumerate() {
                 let (xl, yl) = (a[0].min(b[0]) - PAD, a[1].min(b[1]) - PAD);
                 let (xh, yh) = (a[0].max(b[0]) + PAD, a[1].max(b[1]) + PAD);
-                if a == b {
-                    NONE
-                } else if xh - xl < cell && yh - yl < cell {
-                    (coarse.row(yl) * nx + coarse.col(xl)) as u32
-                } else {
-                    LONG
-                }
-            })
-            .collect();
-        let (start, items) = compressed(n, |push| {
-            for (i, &k) in key.iter().enumerate() {
-                if k < NONE {
-                    push(k as usize, i as u32);
-                }
+                let short = (xh - xl < cell) & (yh - yl < cell) & (a != b);
+                // a select, not a branch
+                let k = n
+                    ^ ((coarse.row(yl) * nx + coarse.col(xl)) ^ n)
+                        & (short as usize).wrapping_neg();
+                key.push(k as u32);
+                start[k + 1] += 1;
+                block[m] = (c * 64 + i) as u32;
+                m += (!short & (a != b)) as usize;
             }
-        });
+            long.extend_from_slice(&block[..m]);
+        }
+        for k in 0..=n {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; start[n + 1] as usize];
+        for (i, &k) in key.iter().enumerate() {
+            items[fill[k as usize] as usize] = i as u32;
+            fill[k as usize] += 1;
+        }
+        // row `n` is last: drop it
+        items.truncate(start[n] as usize);
+        start.truncate(n + 1);
         let all = [0, coarse.nx - 1, 0, coarse.ny - 1];
+        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(4 * long.len());
+        for &i in &long {
+            let (a, b) = segs[i as usize];
+            coarse.cover(a, b, all, |r, c| pairs.push(((r * nx + c) as u32, i)));
+        }
         let (long_start, long_items) = compressed(n, |push| {
-            for (i, &k) in key.iter().enumerate() {
-                if k == LONG {
-                    let (a, b) = segs[i];
-                    coarse.cover(a, b, all, |r, c| push(r * nx + c, i as u32));
-                }
+            for &(k, i) in &pairs {
+                push(k as usize, i);
             }
         });
         Some(Self {
@@ -365,6 +380,8 @@ impl SegmentGrid {
             ids: Vec::with_capacity(segs.len()),
             boxes: Vec::with_capacity(segs.len()),
             scratch: Default::default(),
+            crossing: Vec::new(),
+            mask: Vec::new(),
         })
     }
 
@@ -497,36 +514,53 @@ impl SegmentGrid {
                 q.resize(hi - lo, 0);
             }
         }
-        let mut len = [0usize; 4];
+        // per position, the quadrants met by box (bit q); the segments whose boxes meet more
+        // than one collected for the line test; then the positions per quadrant, in order
+        let mut mask = std::mem::take(&mut self.mask);
+        let mut crossing = std::mem::take(&mut self.crossing);
+        if mask.len() < hi - lo {
+            mask.resize(hi - lo, 0);
+            crossing.resize(hi - lo, 0);
+        }
+        let mut many = 0;
+        for (k, bx) in self.boxes[lo..hi].iter().enumerate() {
+            let (l, rt) = (bx[0] <= left, bx[1] >= right);
+            let (b, t) = (bx[2] <= below, bx[3] >= above);
+            mask[k] = (b & l) as u8
+                | ((b & rt) as u8) << 1
+                | ((t & l) as u8) << 2
+                | ((t & rt) as u8) << 3;
+            crossing[many] = k as u32;
+            many += ((l & rt) | (b & t)) as usize;
+        }
         // the quadrants' centres and the padded half width
         let r = (w / 2 + PAD) as f64;
         let cx = [(n.x0 + w / 2) as f64, (xm + w / 2) as f64];
         let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
-        for j in lo..hi {
-            let bx = &self.boxes[j];
-            let (l, rt) = (bx[0] <= left, bx[1] >= right);
-            let (b, t) = (bx[2] <= below, bx[3] >= above);
-            let mut m = [b & l, b & rt, t & l, t & rt];
-            if (l & rt) | (b & t) {
-                let (a, e) = segs[self.ids[j] as usize];
-                let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
-                if dx.abs().max(dy.abs()) > w as f64 {
-                    let (ax, ay) = (a[0] as f64, a[1] as f64);
-                    let len = dx.abs() + dy.abs();
-                    for q in 0..4 {
-                        let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
-                        let reach = ux.abs() + uy.abs() + 2.0 * r;
-                        let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
-                        m[q] &= (dx * uy - dy * ux).abs() <= tol;
-                    }
-                }
-            }
-            let k = (j - lo) as u32;
+        for &k in &crossing[..many] {
+            let (a, e) = segs[self.ids[lo + k as usize] as usize];
+            let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
+            let long = dx.abs().max(dy.abs()) > w as f64;
+            let (ax, ay) = (a[0] as f64, a[1] as f64);
+            let len_d = dx.abs() + dy.abs();
+            let mut keep = 0u8;
             for q in 0..4 {
-                at[q][len[q]] = k;
-                len[q] += m[q] as usize;
+                let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
+                let reach = ux.abs() + uy.abs() + 2.0 * r;
+                let tol = len_d * (r + 2.0 * PAD as f64) + 1e-12 * len_d * reach;
+                keep |= ((!long | ((dx * uy - dy * ux).abs() <= tol)) as u8) << q;
+            }
+            mask[k as usize] &= keep;
+        }
+        let mut len = [0usize; 4];
+        for (k, &m) in mask[..hi - lo].iter().enumerate() {
+            for q in 0..4 {
+                at[q][len[q]] = k as u32;
+                len[q] += ((m >> q) & 1) as usize;
             }
         }
+        self.mask = mask;
+        self.crossing = crossing;
         for q in 0..4 {
             let first = self.ids.len();
             for &k in &at[q][..len[q]] {
