@@ -219,6 +219,26 @@ fn line_meets_square(a: IPoint, b: IPoint, x0: i64, y0: i64, w: i64) -> bool {
     !(s.iter().all(|&v| v > tol) || s.iter().all(|&v| v < -tol))
 }
 
+/// [`meets_square`] without branches, for lists where the answer is as good as random.
+#[inline]
+fn meets_square_flat(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -> bool {
+    let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
+    let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
+    let boxed = !((bx[1] < qx0) | (bx[0] > qx1) | (bx[3] < qy0) | (bx[2] > qy1));
+    let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
+    let short = dx.abs().max(dy.abs()) <= w as f64;
+    // the distance of the padded square's centre from the line, as in `line_meets_square`
+    let r = (w as f64) * 0.5 + PAD as f64;
+    let (ux, uy) = (
+        (x0 as f64 + w as f64 * 0.5) - a[0] as f64,
+        (y0 as f64 + w as f64 * 0.5) - a[1] as f64,
+    );
+    let len = dx.abs() + dy.abs();
+    let reach = ux.abs() + uy.abs() + 2.0 * r;
+    let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
+    boxed & (short | ((dx * uy - dy * ux).abs() <= tol))
+}
+
 /// The padded box of segment `a b`, rounded outward to `f32`.
 #[inline]
 fn box32(a: IPoint, b: IPoint) -> [f32; 4] {
@@ -412,36 +432,49 @@ impl SegmentGrid {
         let x0 = self.coarse.x0 + ((c as i64) << shift);
         let y0 = self.coarse.y0 + ((r as i64) << shift);
         let w = 1i64 << shift;
-        let lo = self.ids.len();
-        let add = |ids: &mut Vec<u32>, boxes: &mut Vec<[f32; 4]>, u: u32| {
-            let (a, b) = segs[u as usize];
-            // most candidates from the neighbouring cells stop short of this one: an integer
-            // test before the box is made
-            let m = 3 * PAD;
-            if a[0].max(b[0]) < x0 - m
-                || a[1].max(b[1]) < y0 - m
-                || a[0].min(b[0]) > x0 + w + m
-                || a[1].min(b[1]) > y0 + w + m
-            {
-                return;
+        // most candidates from the neighbouring cells stop short of this one: an integer
+        // test first, then the box and line test of the others (both without branches)
+        let m = 3 * PAD;
+        let (qx0, qy0, qx1, qy1) = (x0 - m, y0 - m, x0 + w + m, y0 + w + m);
+        let mut near = std::mem::take(&mut self.crossing);
+        let mut n = 0;
+        let mut consider = |near: &mut Vec<u32>, list: &[u32]| {
+            if near.len() < n + list.len() {
+                near.resize(n + list.len(), 0);
             }
-            let bx = box32(a, b);
-            if meets_square(|| (a, b), &bx, x0, y0, w) {
-                ids.push(u);
-                boxes.push(bx);
+            for &u in list {
+                let (a, b) = segs[u as usize];
+                let miss = (a[0].max(b[0]) < qx0)
+                    | (a[1].max(b[1]) < qy0)
+                    | (a[0].min(b[0]) > qx1)
+                    | (a[1].min(b[1]) > qy1);
+                near[n] = u;
+                n += !miss as usize;
             }
         };
         for rr in r.saturating_sub(1)..=r {
-            for cc in c.saturating_sub(1)..=c {
-                let j = rr * nx + cc;
-                for t in self.start[j] as usize..self.start[j + 1] as usize {
-                    add(&mut self.ids, &mut self.boxes, self.items[t]);
-                }
-            }
+            let j = rr * nx;
+            let (c0, c1) = (j + c.saturating_sub(1), j + c);
+            // the cells of a row are contiguous in `items`
+            let list = &self.items[self.start[c0] as usize..self.start[c1 + 1] as usize];
+            consider(&mut near, list);
         }
-        for t in self.long_start[k] as usize..self.long_start[k + 1] as usize {
-            add(&mut self.ids, &mut self.boxes, self.long_items[t]);
+        let list = &self.long_items[self.long_start[k] as usize..self.long_start[k + 1] as usize];
+        consider(&mut near, list);
+        let lo = self.ids.len();
+        self.ids.resize(lo + n, 0);
+        self.boxes.resize(lo + n, [0.0; 4]);
+        let mut end = lo;
+        for &u in &near[..n] {
+            let (a, b) = segs[u as usize];
+            let bx = box32(a, b);
+            self.ids[end] = u;
+            self.boxes[end] = bx;
+            end += meets_square_flat(a, b, &bx, x0, y0, w) as usize;
         }
+        self.ids.truncate(end);
+        self.boxes.truncate(end);
+        self.crossing = near;
         let id = self.push_node((x0, y0, shift, 0), lo);
         self.root[k] = id;
         id
@@ -842,18 +875,29 @@ impl<'a> Walker<'a> {
             let (lo, hi) = query32(p.inf(&end) - pad, p.sup(&end) + pad);
             let mut met = std::mem::take(&mut self.met);
             let n = self.grid.met(range, lo, hi, &mut met);
-            for &i in &met[..n] {
-                let u = self.grid.ids[i as usize];
-                if u == car.seg || self.stamp[u as usize] == self.tag {
-                    continue;
-                }
-                let (c, e) = self.segs[u as usize];
+            // the segments not tested yet on this carrier, then those of them whose end
+            // points are not both strictly on one side of its line (both in place, in order
+            // and without branches), are tested in full
+            let mut k = 0;
+            for j in 0..n {
+                let u = self.grid.ids[met[j] as usize];
+                let fresh = (u != car.seg) & (self.stamp[u as usize] != self.tag);
                 self.stamp[u as usize] = self.tag;
+                met[k] = u;
+                k += fresh as usize;
+            }
+            let mut m = 0;
+            for j in 0..k {
+                let u = met[j];
+                let (c, e) = self.segs[u as usize];
+                let (oc, oe) = (orient(a, b, c), orient(a, b, e));
+                met[m] = u;
+                m += !(((oc > 0) & (oe > 0)) | ((oc < 0) & (oe < 0))) as usize;
+            }
+            for &u in &met[..m] {
+                let (c, e) = self.segs[u as usize];
                 let oc = orient(a, b, c);
                 let oe = orient(a, b, e);
-                if (oc > 0 && oe > 0) || (oc < 0 && oe < 0) {
-                    continue;
-                }
                 if oc == 0 && oe == 0 {
                     let (pc, pe) = (param_on(a, b, c), param_on(a, b, e));
                     let (pc, pe) = (Param::new(pc.0, pc.1), Param::new(pe.0, pe.1));
