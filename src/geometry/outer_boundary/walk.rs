@@ -27,7 +27,6 @@
 use super::exact::{cmp_frac, cmp_products, orient, param_on, Cycle, IPoint, Origin};
 use crate::geometry::Vec2;
 use std::cmp::Ordering;
-use std::collections::HashSet;
 
 /// Padding (grid units) of every segment in the cell grids: above the error of a vertex's
 /// floating-point position (|x| ≤ 2^40, so below 2^-10) plus truncation to an integer, so the
@@ -173,70 +172,37 @@ struct Node {
     child: [u32; 4],
 }
 
-/// Whether segment `seg()` (its padded box `bx`) may come within [`PAD`] of the square
-/// `[x0, x0 + w) × [y0, y0 + w)`: the padded boxes overlap and, for a segment longer than
-/// the square, the square's padded corners are not all clearly on one side of its line.
-#[inline]
-fn meets_square(
-    seg: impl Fn() -> (IPoint, IPoint),
-    bx: &[f32; 4],
-    x0: i64,
-    y0: i64,
-    w: i64,
-) -> bool {
-    let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
-    let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
-    if (bx[1] < qx0) | (bx[0] > qx1) | (bx[3] < qy0) | (bx[2] > qy1) {
-        return false;
-    }
-    // the segment is read only past the box test
-    let (a, b) = seg();
-    line_meets_square(a, b, x0, y0, w)
-}
-
-/// The second half of [`meets_square`]: whether segment `a b`, whose padded box meets that
-/// of the square, is short or its line comes within [`PAD`] of the square.
-#[inline]
-fn line_meets_square(a: IPoint, b: IPoint, x0: i64, y0: i64, w: i64) -> bool {
-    let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
-    if dx.abs().max(dy.abs()) <= w as f64 {
-        return true;
-    }
-    // signed areas of the padded corners against the line, beyond the padding (a distance
-    // of PAD is an area of PAD · length) and a bound on their rounding
+/// Whether the line of a segment with direction `(dx, dy)` may come within [`PAD`] of a
+/// square of half width `r` (its padding included) whose centre is `(ux, uy)` from the
+/// segment's first end point: whether the square's corners are not all on one side of the
+/// line by more than the padding. The signed area `d × u` of the centre is compared with
+/// that of the farthest corner, `r (|dx| + |dy|)`, plus the padding (a distance of PAD is an
+/// area of PAD · length) counted twice and a bound on the rounding. Without branches.
+#[inline(always)]
+fn line_near_square(dx: f64, dy: f64, ux: f64, uy: f64, r: f64) -> bool {
     let len = dx.abs() + dy.abs();
-    let (ax, ay) = (a[0] as f64, a[1] as f64);
-    let (cx0, cx1) = ((x0 - PAD) as f64 - ax, (x0 + w + PAD) as f64 - ax);
-    let (cy0, cy1) = ((y0 - PAD) as f64 - ay, (y0 + w + PAD) as f64 - ay);
-    let reach = cx0.abs().max(cx1.abs()) + cy0.abs().max(cy1.abs());
-    let tol = len * (2.0 * PAD as f64) + 1e-12 * len * reach;
-    let s = [
-        dx * cy0 - dy * cx0,
-        dx * cy0 - dy * cx1,
-        dx * cy1 - dy * cx0,
-        dx * cy1 - dy * cx1,
-    ];
-    !(s.iter().all(|&v| v > tol) || s.iter().all(|&v| v < -tol))
+    let reach = ux.abs() + uy.abs() + 2.0 * r;
+    let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
+    (dx * uy - dy * ux).abs() <= tol
 }
 
-/// [`meets_square`] without branches, for lists where the answer is as good as random.
+/// Whether segment `a b` (its padded box `bx`) may come within [`PAD`] of the square
+/// `[x0, x0 + w) × [y0, y0 + w)`: the padded boxes overlap and, for a segment longer than
+/// the square, its line passes near the square ([`line_near_square`]). Without branches:
+/// along a list the answer is as good as random.
 #[inline]
-fn meets_square_flat(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -> bool {
+fn meets_square(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -> bool {
     let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
     let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
     let boxed = !((bx[1] < qx0) | (bx[0] > qx1) | (bx[3] < qy0) | (bx[2] > qy1));
     let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
     let short = dx.abs().max(dy.abs()) <= w as f64;
-    // the distance of the padded square's centre from the line, as in `line_meets_square`
-    let r = (w as f64) * 0.5 + PAD as f64;
+    let half = w as f64 * 0.5;
     let (ux, uy) = (
-        (x0 as f64 + w as f64 * 0.5) - a[0] as f64,
-        (y0 as f64 + w as f64 * 0.5) - a[1] as f64,
+        (x0 as f64 + half) - a[0] as f64,
+        (y0 as f64 + half) - a[1] as f64,
     );
-    let len = dx.abs() + dy.abs();
-    let reach = ux.abs() + uy.abs() + 2.0 * r;
-    let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
-    boxed & (short | ((dx * uy - dy * ux).abs() <= tol))
+    boxed & (short | line_near_square(dx, dy, ux, uy, half + PAD as f64))
 }
 
 /// The padded box of segment `a b`, rounded outward to `f32`.
@@ -298,16 +264,20 @@ impl SegmentGrid {
     /// has a length.
     fn new(segs: &[(IPoint, IPoint)]) -> Option<Self> {
         let (mut lo, mut hi) = ([i64::MAX; 2], [i64::MIN; 2]);
-        // segments by the bit length of their padded extent
-        let mut by_length = [0usize; 64];
         for (a, b) in segs {
             for k in 0..2 {
                 lo[k] = lo[k].min(a[k]).min(b[k]);
                 hi[k] = hi[k].max(a[k]).max(b[k]);
             }
-            let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
-            by_length[(64 - e.leading_zeros()) as usize & 63] += 1;
         }
+        // segments by the bit length of their padded extent (four interleaved counts: most
+        // segments fall in a few lengths, and one count would wait on its last increment)
+        let mut by_lengths = [[0usize; 64]; 4];
+        for (j, (a, b)) in segs.iter().enumerate() {
+            let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
+            by_lengths[j & 3][(64 - e.leading_zeros()) as usize & 63] += 1;
+        }
+        let by_length: [usize; 64] = std::array::from_fn(|l| by_lengths.iter().map(|c| c[l]).sum());
         let lim = super::exact::COORD_LIMIT;
         if segs.is_empty() || lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim {
             return None;
@@ -344,7 +314,8 @@ impl SegmentGrid {
         // the coarse cell of each short segment's lower left corner, or row `n` (not
         // listed there) for the long ones, which go apart, and zero-length ones, which no
         // walk meets; without branches (long and short ones are mixed at random)
-        let mut start = vec![0u32; n + 2];
+        // (four interleaved counts per row, as for the lengths)
+        let mut counts = vec![[0u32; 4]; n + 1];
         let mut key: Vec<u32> = Vec::with_capacity(segs.len());
         let mut long: Vec<u32> = Vec::new();
         let mut block = [0u32; 64];
@@ -359,14 +330,15 @@ impl SegmentGrid {
                     ^ ((coarse.row(yl) * nx + coarse.col(xl)) ^ n)
                         & (short as usize).wrapping_neg();
                 key.push(k as u32);
-                start[k + 1] += 1;
+                counts[k][i & 3] += 1;
                 block[m] = (c * 64 + i) as u32;
                 m += (!short & (a != b)) as usize;
             }
             long.extend_from_slice(&block[..m]);
         }
+        let mut start = vec![0u32; n + 2];
         for k in 0..=n {
-            start[k + 1] += start[k];
+            start[k + 1] = start[k] + counts[k].iter().sum::<u32>();
         }
         let mut fill = start.clone();
         let mut items = vec![0u32; start[n + 1] as usize];
@@ -470,7 +442,7 @@ impl SegmentGrid {
             let bx = box32(a, b);
             self.ids[end] = u;
             self.boxes[end] = bx;
-            end += meets_square_flat(a, b, &bx, x0, y0, w) as usize;
+            end += meets_square(a, b, &bx, x0, y0, w) as usize;
         }
         self.ids.truncate(end);
         self.boxes.truncate(end);
@@ -528,10 +500,11 @@ impl SegmentGrid {
         n
     }
 
-    /// Lists the four children of node `id` in one pass over its list: a segment goes to
-    /// the quadrants its padded box meets and, when that is more than one and it is longer
-    /// than a quadrant, whose padded square its line passes within [`PAD`] of (the test of
-    /// [`meets_square`], as the distance of the square's centre from the line).
+    /// Lists the four children of node `id` from its list: a segment goes to the quadrants
+    /// its padded box meets and, when that is more than one and it is longer than a
+    /// quadrant, whose squares its line passes near ([`line_near_square`]). Box tests over
+    /// the whole list, line tests over the segments that need one, then each child's list in
+    /// the parent's order, all without data-dependent branches.
     fn split(&mut self, segs: &[(IPoint, IPoint)], id: usize) {
         let n = self.nodes[id];
         let h = n.shift - 1;
@@ -575,13 +548,10 @@ impl SegmentGrid {
             let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
             let long = dx.abs().max(dy.abs()) > w as f64;
             let (ax, ay) = (a[0] as f64, a[1] as f64);
-            let len_d = dx.abs() + dy.abs();
             let mut keep = 0u8;
             for q in 0..4 {
                 let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
-                let reach = ux.abs() + uy.abs() + 2.0 * r;
-                let tol = len_d * (r + 2.0 * PAD as f64) + 1e-12 * len_d * reach;
-                keep |= ((!long | ((dx * uy - dy * ux).abs() <= tol)) as u8) << q;
+                keep |= ((!long | line_near_square(dx, dy, ux, uy, r)) as u8) << q;
             }
             mask[k as usize] &= keep;
         }
@@ -1115,15 +1085,23 @@ pub(crate) fn walk_outer_cycles(
     };
     let limit = 16 * segs.len() + 64;
     let mut cycles: Vec<Cycle> = Vec::new();
-    let mut on_ccw: HashSet<IPoint> = HashSet::new();
+    // the vertices of the counter-clockwise cycles so far, sorted when a start is looked up
+    // (most views have one start)
+    let mut on_ccw: Vec<IPoint> = Vec::new();
+    let mut sorted = 0;
     let mut visited: Vec<IPoint> = Vec::new();
     for &p in starts {
-        if on_ccw.contains(&p) {
+        if on_ccw.len() > sorted {
+            on_ccw.sort_unstable();
+            on_ccw.dedup();
+            sorted = on_ccw.len();
+        }
+        if on_ccw.binary_search(&p).is_ok() {
             continue;
         }
         let c = w.walk(p, limit, &mut visited)?;
         if c.vertices.len() >= 3 && crate::geometry::polygon::signed_area(&c.points) > 0.0 {
-            on_ccw.extend(visited.iter().copied());
+            on_ccw.extend_from_slice(&visited);
         }
         if c.vertices.len() < 3 {
             continue;
