@@ -28,7 +28,7 @@ use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
 use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
-use crate::geometry::outer_boundary::walk::walk_outer_cycles;
+use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Extent};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::Vec2;
 use crate::geometry::Vec3;
@@ -377,19 +377,22 @@ fn silhouette_walked_from(
             edge_of.push(e);
         }
     }
-    let segs: Vec<([i64; 2], [i64; 2])> = edge_of
-        .iter()
-        .map(|&e| {
-            let [a, b] = topo.ends[e as usize];
-            (grid[a as usize], grid[b as usize])
-        })
-        .collect();
-    let cycles = if segs.len() < walk_min {
-        outer_cycles(&segs)
+    let (segs, cycles) = if edge_of.len() < walk_min {
+        let segs: Vec<([i64; 2], [i64; 2])> = edge_of
+            .iter()
+            .map(|&e| {
+                let [a, b] = topo.ends[e as usize];
+                (grid[a as usize], grid[b as usize])
+            })
+            .collect();
+        let cycles = outer_cycles(&segs);
+        (segs, cycles)
     } else {
-        walk_outer_cycles(&segs, &walk_starts(mesh, &sign, &edge_of, &segs))
-    }
-    .ok_or_else(|| {
+        let (segs, starts, extent) = walk_segments(mesh, &sign, &edge_of, &grid);
+        let cycles = walk_outer_cycles(&segs, &extent, &starts);
+        (segs, cycles)
+    };
+    let cycles = cycles.ok_or_else(|| {
         Error::numerical(
             "silhouette",
             "the walk around the outer boundary did not close",
@@ -472,16 +475,18 @@ fn silhouette_walked_from(
 /// two agree, and below this size the full arrangement is as fast.
 pub(crate) const WALK_MIN_SEGMENTS: usize = 256;
 
-/// Where the walks start: the lowest-then-leftmost candidate end point of each set of
-/// triangles (of non-zero projected area) joined by shared corners. Each such set projects to
-/// a connected part of the union, so the lowest point of every piece of the projection is one
-/// of these points.
-fn walk_starts(
+/// The candidate segments on the grid, with, gathered in the same pass, where the walks
+/// start and the segments' [`Extent`]. The starts are the lowest-then-leftmost candidate end
+/// point of each set of triangles (of non-zero projected area) joined by shared corners. Each
+/// such set projects to a connected part of the union, so the lowest point of every piece of
+/// the projection is one of these points.
+#[allow(clippy::type_complexity)]
+fn walk_segments(
     mesh: &Mesh,
     sign: &[i8],
     edge_of: &[u32],
-    segs: &[([i64; 2], [i64; 2])],
-) -> Vec<[i64; 2]> {
+    grid: &[[i64; 2]],
+) -> (Vec<([i64; 2], [i64; 2])>, Vec<[i64; 2]>, Extent) {
     let per_view;
     let (comp, n) = if sign.contains(&0) {
         // triangles seen edge-on cover nothing and may be all that joins two parts
@@ -492,22 +497,27 @@ fn walk_starts(
     };
     let topo = mesh.topology();
     let mut low: Vec<Option<[i64; 2]>> = vec![None; n as usize];
-    for (k, &(a, b)) in segs.iter().enumerate() {
-        if a == b {
-            continue;
-        }
-        let v = topo.ends[edge_of[k] as usize][0];
-        let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) else {
-            continue;
-        };
-        for p in [a, b] {
-            match slot {
-                Some(q) if (q[1], q[0]) <= (p[1], p[0]) => {}
-                _ => *slot = Some(p),
+    let mut extent = Extent::default();
+    let segs = edge_of
+        .iter()
+        .map(|&e| {
+            let [v, w] = topo.ends[e as usize];
+            let (a, b) = (grid[v as usize], grid[w as usize]);
+            extent.add(a, b);
+            if a != b {
+                if let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) {
+                    for p in [a, b] {
+                        match slot {
+                            Some(q) if (q[1], q[0]) <= (p[1], p[0]) => {}
+                            _ => *slot = Some(p),
+                        }
+                    }
+                }
             }
-        }
-    }
-    low.into_iter().flatten().collect()
+            (a, b)
+        })
+        .collect();
+    (segs, low.into_iter().flatten().collect(), extent)
 }
 
 /// Sine of the turn below which a reversal of direction at a vertex is a spike of zero width.

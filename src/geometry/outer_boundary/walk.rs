@@ -259,25 +259,59 @@ fn compressed(
     (start, items)
 }
 
+/// The bounding box of segments and their numbers by the bit length of their padded extent,
+/// from which the walk's grid is laid out: gathered, segment after segment, where the
+/// segments are made (one pass over them fewer).
+#[derive(Debug, Clone)]
+pub(crate) struct Extent {
+    lo: IPoint,
+    hi: IPoint,
+    /// four interleaved counts: most segments have one of a few lengths, and a single count
+    /// would wait on its last increment
+    by_length: [[u32; 64]; 4],
+    n: usize,
+}
+
+impl Default for Extent {
+    fn default() -> Self {
+        Self {
+            lo: [i64::MAX; 2],
+            hi: [i64::MIN; 2],
+            by_length: [[0; 64]; 4],
+            n: 0,
+        }
+    }
+}
+
+impl Extent {
+    #[inline(always)]
+    pub(crate) fn add(&mut self, a: IPoint, b: IPoint) {
+        for k in 0..2 {
+            self.lo[k] = self.lo[k].min(a[k]).min(b[k]);
+            self.hi[k] = self.hi[k].max(a[k]).max(b[k]);
+        }
+        let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
+        self.by_length[self.n & 3][(64 - e.leading_zeros()) as usize & 63] += 1;
+        self.n += 1;
+    }
+
+    #[cfg(test)]
+    pub(crate) fn of(segs: &[(IPoint, IPoint)]) -> Self {
+        let mut e = Self::default();
+        for &(a, b) in segs {
+            e.add(a, b);
+        }
+        e
+    }
+}
+
 impl SegmentGrid {
     /// `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`] or no segment
     /// has a length.
-    fn new(segs: &[(IPoint, IPoint)]) -> Option<Self> {
-        let (mut lo, mut hi) = ([i64::MAX; 2], [i64::MIN; 2]);
-        for (a, b) in segs {
-            for k in 0..2 {
-                lo[k] = lo[k].min(a[k]).min(b[k]);
-                hi[k] = hi[k].max(a[k]).max(b[k]);
-            }
-        }
-        // segments by the bit length of their padded extent (four interleaved counts: most
-        // segments fall in a few lengths, and one count would wait on its last increment)
-        let mut by_lengths = [[0usize; 64]; 4];
-        for (j, (a, b)) in segs.iter().enumerate() {
-            let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
-            by_lengths[j & 3][(64 - e.leading_zeros()) as usize & 63] += 1;
-        }
-        let by_length: [usize; 64] = std::array::from_fn(|l| by_lengths.iter().map(|c| c[l]).sum());
+    fn new(segs: &[(IPoint, IPoint)], extent: &Extent) -> Option<Self> {
+        let (lo, hi) = (extent.lo, extent.hi);
+        let by_length: [usize; 64] =
+            std::array::from_fn(|l| extent.by_length.iter().map(|c| c[l] as usize).sum());
         let lim = super::exact::COORD_LIMIT;
         if segs.is_empty() || lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim {
             return None;
@@ -1062,18 +1096,22 @@ impl<'a> Walker<'a> {
 /// removed) are left out. End point `k` of segment `i` is [`Origin::End`]`(i, k == 1)`,
 /// crossings are [`Origin::Cross`], as in [`super::exact::outer_cycles`].
 ///
+/// `extent` is that of `segments` ([`Extent::add`] of each).
+///
 /// Returns `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`], a start is
 /// not an end point of a segment, or a walk does not close (which exact predicates rule out;
 /// it guards against a logic error, not against input).
 pub(crate) fn walk_outer_cycles(
     segments: &[(IPoint, IPoint)],
+    extent: &Extent,
     starts: &[IPoint],
 ) -> Option<Vec<Cycle>> {
     let segs = segments;
     if segs.is_empty() {
         return Some(Vec::new());
     }
-    let grid = SegmentGrid::new(segs)?;
+    debug_assert_eq!(extent.n, segs.len());
+    let grid = SegmentGrid::new(segs, extent)?;
     let mut w = Walker {
         grid,
         segs,
@@ -1219,7 +1257,7 @@ mod tests {
     fn same_outer_boundary(segs: &[(IPoint, IPoint)], what: &str) {
         let full = top_level(&outer_cycles(segs).unwrap());
         let walked = top_level(
-            &walk_outer_cycles(segs, &component_starts(segs))
+            &walk_outer_cycles(segs, &Extent::of(segs), &component_starts(segs))
                 .unwrap_or_else(|| panic!("{what}: the walk failed")),
         );
         assert_eq!(full.len(), walked.len(), "{what}: number of outer cycles");
