@@ -45,6 +45,11 @@ const SHORT_SHARE: f64 = 0.7;
 /// leaf.
 const LEAF: u32 = 32;
 
+/// Margin (grid units) around a coarse cell within which a short segment from a
+/// neighbouring cell is considered for its quadtree root: above the padding and the
+/// rounding of [`Lattice::cover`], so that every long segment listed in a cell is within it.
+const ROOT_MARGIN: i64 = 3 * PAD;
+
 /// Depth limit of the quadtree below a coarse cell.
 const MAX_DEPTH: u32 = 4;
 
@@ -139,9 +144,11 @@ impl Lattice {
 /// nodes it passes through.
 struct SegmentGrid {
     coarse: Lattice,
-    /// short segments by the coarse cell of their lower left corner (compressed rows)
+    /// short segments by the coarse cell of their lower left corner (compressed rows), and
+    /// whether each reaches into the next cell right (bit 0) and up (bit 1)
     start: Vec<u32>,
     items: Vec<u32>,
+    reach: Vec<u8>,
     /// long segments in every coarse cell they meet (compressed rows)
     long_start: Vec<u32>,
     long_items: Vec<u32>,
@@ -351,6 +358,7 @@ impl SegmentGrid {
         // (four interleaved counts per row, as for the lengths)
         let mut counts = vec![[0u32; 4]; n + 1];
         let mut key: Vec<u32> = Vec::with_capacity(segs.len());
+        let mut reach: Vec<u8> = Vec::with_capacity(segs.len());
         let mut long: Vec<u32> = Vec::new();
         let mut block = [0u32; 64];
         for (c, chunk) in segs.chunks(64).enumerate() {
@@ -365,6 +373,12 @@ impl SegmentGrid {
                         & (short as usize).wrapping_neg();
                 key.push(k as u32);
                 counts[k][i & 3] += 1;
+                // whether the segment reaches into the next cells right and up (within the
+                // margin of the roots' test)
+                let (cx, cy) = (coarse.col(xl), coarse.row(yl));
+                let right = coarse.x0 + ((cx as i64 + 1) << shift) - ROOT_MARGIN;
+                let up = coarse.y0 + ((cy as i64 + 1) << shift) - ROOT_MARGIN;
+                reach.push((a[0].max(b[0]) >= right) as u8 | ((a[1].max(b[1]) >= up) as u8) << 1);
                 block[m] = (c * 64 + i) as u32;
                 m += (!short & (a != b)) as usize;
             }
@@ -376,12 +390,16 @@ impl SegmentGrid {
         }
         let mut fill = start.clone();
         let mut items = vec![0u32; start[n + 1] as usize];
+        let mut item_reach = vec![0u8; start[n + 1] as usize];
         for (i, &k) in key.iter().enumerate() {
-            items[fill[k as usize] as usize] = i as u32;
+            let t = fill[k as usize] as usize;
+            items[t] = i as u32;
+            item_reach[t] = reach[i];
             fill[k as usize] += 1;
         }
         // row `n` is last: drop it
         items.truncate(start[n] as usize);
+        item_reach.truncate(start[n] as usize);
         start.truncate(n + 1);
         let all = [0, coarse.nx - 1, 0, coarse.ny - 1];
         let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(4 * long.len());
@@ -398,6 +416,7 @@ impl SegmentGrid {
             coarse,
             start,
             items,
+            reach: item_reach,
             long_start,
             long_items,
             root: vec![u32::MAX; n],
@@ -438,35 +457,37 @@ impl SegmentGrid {
         let x0 = self.coarse.x0 + ((c as i64) << shift);
         let y0 = self.coarse.y0 + ((r as i64) << shift);
         let w = 1i64 << shift;
-        // most candidates from the neighbouring cells stop short of this one: an integer
-        // test first, then the box and line test of the others (both without branches)
-        let m = 3 * PAD;
-        let (qx0, qy0, qx1, qy1) = (x0 - m, y0 - m, x0 + w + m, y0 + w + m);
+        // most short segments from the neighbouring cells stop short of this one: the bits
+        // of `reach` tell without reading them; the long ones listed in this cell all come
+        // within the margin (`Lattice::cover`). Then the box and line test of the others
+        // (without branches)
         let mut near = std::mem::take(&mut self.crossing);
         let mut n = 0;
-        let mut consider = |near: &mut Vec<u32>, list: &[u32]| {
-            if near.len() < n + list.len() {
-                near.resize(n + list.len(), 0);
-            }
-            for &u in list {
-                let (a, b) = segs[u as usize];
-                let miss = (a[0].max(b[0]) < qx0)
-                    | (a[1].max(b[1]) < qy0)
-                    | (a[0].min(b[0]) > qx1)
-                    | (a[1].min(b[1]) > qy1);
-                near[n] = u;
-                n += !miss as usize;
-            }
-        };
-        for rr in r.saturating_sub(1)..=r {
-            let j = rr * nx;
-            let (c0, c1) = (j + c.saturating_sub(1), j + c);
-            // the cells of a row are contiguous in `items`
-            let list = &self.items[self.start[c0] as usize..self.start[c1 + 1] as usize];
-            consider(&mut near, list);
+        let total = (self.long_start[k + 1] - self.long_start[k]) as usize
+            + (r.saturating_sub(1)..=r)
+                .map(|rr| {
+                    let j = rr * nx;
+                    (self.start[j + c + 1] - self.start[j + c.saturating_sub(1)]) as usize
+                })
+                .sum::<usize>();
+        if near.len() < total {
+            near.resize(total, 0);
         }
-        let list = &self.long_items[self.long_start[k] as usize..self.long_start[k + 1] as usize];
-        consider(&mut near, list);
+        for rr in r.saturating_sub(1)..=r {
+            for cc in c.saturating_sub(1)..=c {
+                let j = rr * nx + cc;
+                let need = (cc < c) as u8 | ((rr < r) as u8) << 1;
+                let (t0, t1) = (self.start[j] as usize, self.start[j + 1] as usize);
+                for (&u, &bits) in self.items[t0..t1].iter().zip(&self.reach[t0..t1]) {
+                    near[n] = u;
+                    n += (bits & need == need) as usize;
+                }
+            }
+        }
+        for &u in &self.long_items[self.long_start[k] as usize..self.long_start[k + 1] as usize] {
+            near[n] = u;
+            n += 1;
+        }
         let lo = self.ids.len();
         self.ids.resize(lo + n, 0);
         self.boxes.resize(lo + n, [0.0; 4]);
