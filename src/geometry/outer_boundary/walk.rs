@@ -155,6 +155,8 @@ struct SegmentGrid {
     /// per coarse cell, its quadtree root in `nodes`, or `u32::MAX`
     root: Vec<u32>,
     nodes: Vec<Node>,
+    /// the leaf found last (`u32::MAX`: none yet)
+    last: u32,
     /// the nodes' lists: segment numbers, and their padded boxes `[x_lo, x_hi, y_lo, y_hi]`
     /// widened to `f32` (scans reject by box from contiguous memory)
     ids: Vec<u32>,
@@ -420,6 +422,7 @@ impl SegmentGrid {
             long_start,
             long_items,
             root: vec![u32::MAX; n],
+            last: u32::MAX,
             nodes: Vec::with_capacity(1024),
             // the lists along a walk hold about as many entries as there are segments
             ids: Vec::with_capacity(segs.len()),
@@ -510,11 +513,23 @@ impl SegmentGrid {
     /// The leaf containing the point `(x, y)` (to within the padding): its list and square
     /// `[x0, y0, width]`. Nodes on the way are listed when first needed.
     fn leaf(&mut self, segs: &[(IPoint, IPoint)], x: i64, y: i64) -> ((usize, usize), [i64; 3]) {
+        // the walk asks for the same leaf several times in a row
+        let n = self.nodes.get(self.last as usize).copied();
+        if let Some(n) = n.filter(|n| {
+            let w = 1i64 << n.shift;
+            (x >= n.x0) & (x < n.x0 + w) & (y >= n.y0) & (y < n.y0 + w)
+        }) {
+            return (
+                (n.lo as usize, n.hi as usize),
+                [n.x0, n.y0, 1i64 << n.shift],
+            );
+        }
         let k = self.coarse.row(y) * self.coarse.nx + self.coarse.col(x);
         let mut id = self.root_of(segs, k) as usize;
         loop {
             let n = self.nodes[id];
             if !n.split {
+                self.last = id as u32;
                 return (
                     (n.lo as usize, n.hi as usize),
                     [n.x0, n.y0, 1i64 << n.shift],
