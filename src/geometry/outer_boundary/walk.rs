@@ -356,33 +356,33 @@ impl SegmentGrid {
         let (nx, cell) = (coarse.nx, 1i64 << shift);
         // the coarse cell of each short segment's lower left corner, or row `n` (not
         // listed there) for the long ones, which go apart, and zero-length ones, which no
-        // walk meets; without branches (long and short ones are mixed at random)
-        // (four interleaved counts per row, as for the lengths)
+        // walk meets; without branches (long and short ones are mixed at random), with four
+        // interleaved counts per row as for the lengths. The segments lie inside the
+        // lattice (it is laid out from their extent): no clamping
         let mut counts = vec![[0u32; 4]; n + 1];
+        // the row, and whether the segment reaches into the next cells right (bit 30) and up
+        // (bit 31) within the margin of the roots' test
         let mut key: Vec<u32> = Vec::with_capacity(segs.len());
-        let mut reach: Vec<u8> = Vec::with_capacity(segs.len());
         let mut long: Vec<u32> = Vec::new();
         let mut block = [0u32; 64];
         for (c, chunk) in segs.chunks(64).enumerate() {
             let mut m = 0;
-            for (i, (a, b)) in chunk.iter().enumerate() {
-                let (xl, yl) = (a[0].min(b[0]) - PAD, a[1].min(b[1]) - PAD);
-                let (xh, yh) = (a[0].max(b[0]) + PAD, a[1].max(b[1]) + PAD);
-                let short = (xh - xl < cell) & (yh - yl < cell) & (a != b);
+            for (i, &(a, b)) in chunk.iter().enumerate() {
+                let (xl, yl) = (a[0].min(b[0]), a[1].min(b[1]));
+                let (xh, yh) = (a[0].max(b[0]), a[1].max(b[1]));
+                let fits = (xh - xl + 2 * PAD < cell) & (yh - yl + 2 * PAD < cell);
+                let length = (a[0] != b[0]) | (a[1] != b[1]);
+                let (cx, cy) = ((xl - PAD - x0) >> shift, (yl - PAD - y0) >> shift);
                 // a select, not a branch
                 let k = n
-                    ^ ((coarse.row(yl) * nx + coarse.col(xl)) ^ n)
-                        & (short as usize).wrapping_neg();
-                key.push(k as u32);
+                    ^ ((cy as usize * nx + cx as usize) ^ n)
+                        & ((fits & length) as usize).wrapping_neg();
                 counts[k][i & 3] += 1;
-                // whether the segment reaches into the next cells right and up (within the
-                // margin of the roots' test)
-                let (cx, cy) = (coarse.col(xl), coarse.row(yl));
-                let right = coarse.x0 + ((cx as i64 + 1) << shift) - ROOT_MARGIN;
-                let up = coarse.y0 + ((cy as i64 + 1) << shift) - ROOT_MARGIN;
-                reach.push((a[0].max(b[0]) >= right) as u8 | ((a[1].max(b[1]) >= up) as u8) << 1);
+                let right = xh >= x0 + ((cx + 1) << shift) - ROOT_MARGIN;
+                let up = yh >= y0 + ((cy + 1) << shift) - ROOT_MARGIN;
+                key.push(k as u32 | (right as u32) << 30 | (up as u32) << 31);
                 block[m] = (c * 64 + i) as u32;
-                m += (!short & (a != b)) as usize;
+                m += (!fits & length) as usize;
             }
             long.extend_from_slice(&block[..m]);
         }
@@ -394,10 +394,11 @@ impl SegmentGrid {
         let mut items = vec![0u32; start[n + 1] as usize];
         let mut item_reach = vec![0u8; start[n + 1] as usize];
         for (i, &k) in key.iter().enumerate() {
-            let t = fill[k as usize] as usize;
+            let row = (k & ((1 << 30) - 1)) as usize;
+            let t = fill[row] as usize;
             items[t] = i as u32;
-            item_reach[t] = reach[i];
-            fill[k as usize] += 1;
+            item_reach[t] = (k >> 30) as u8;
+            fill[row] += 1;
         }
         // row `n` is last: drop it
         items.truncate(start[n] as usize);
@@ -424,9 +425,10 @@ impl SegmentGrid {
             root: vec![u32::MAX; n],
             last: u32::MAX,
             nodes: Vec::with_capacity(1024),
-            // the lists along a walk hold about as many entries as there are segments
-            ids: Vec::with_capacity(segs.len()),
-            boxes: Vec::with_capacity(segs.len()),
+            // the lists along a walk hold up to a few times as many entries as there are
+            // segments (memory reserved and not used is not touched)
+            ids: Vec::with_capacity(2 * segs.len() + 1024),
+            boxes: Vec::with_capacity(2 * segs.len() + 1024),
             scratch: Default::default(),
             crossing: Vec::new(),
             mask: Vec::new(),
