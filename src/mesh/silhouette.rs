@@ -444,19 +444,21 @@ fn silhouette_walked_from(
     let (outline, offsets, edge_sources) =
         remove_spikes(&polys[best], &cycle.offsets, &cycle.sources);
     let mut rim: Vec<[Vec3; 2]> = Vec::new();
-    let mut rim_id: std::collections::HashMap<u32, u32> = std::collections::HashMap::new();
+    // per candidate, its number among the rim edges (in the order first met), or u32::MAX
+    let mut rim_id: Vec<u32> = vec![u32::MAX; segs.len()];
     let mut sources: Vec<u32> = Vec::with_capacity(edge_sources.len());
     for &s in &edge_sources {
-        let id = *rim_id.entry(s).or_insert_with(|| {
+        let id = &mut rim_id[s as usize];
+        if *id == u32::MAX {
             let [a, b] = topo.ends[edge_of[s as usize] as usize];
             let p3 = |v: u32| {
                 let p = verts[v as usize];
                 r * Vec3::new(p[0], p[1], p[2])
             };
             rim.push([p3(a), p3(b)]);
-            (rim.len() - 1) as u32
-        });
-        sources.push(id);
+            *id = (rim.len() - 1) as u32;
+        }
+        sources.push(*id);
     }
     Ok(Silhouette {
         outline,
@@ -538,13 +540,11 @@ fn remove_spikes(
     sources: &[u32],
 ) -> (Vec<Vec2>, Vec<u32>, Vec<u32>) {
     let n = poly.len();
-    let seg = |k: usize| -> Vec<u32> {
+    // the mesh edges of the segment leaving vertex `k`: a range of `sources`
+    let seg = |k: usize| -> (u32, u32) {
         match (offsets.get(k), offsets.get(k + 1)) {
-            (Some(&a), Some(&b)) => sources
-                .get(a as usize..b as usize)
-                .map(<[u32]>::to_vec)
-                .unwrap_or_default(),
-            _ => Vec::new(),
+            (Some(&a), Some(&b)) if a <= b && b as usize <= sources.len() => (a, b),
+            _ => (0, 0),
         }
     };
     let spike = |a: Vec2, b: Vec2, c: Vec2| -> bool {
@@ -553,24 +553,39 @@ fn remove_spikes(
         let dot = e1.dot(&e2);
         dot < 0.0 && cross.abs() <= SPIKE_SINE * e1.norm() * e2.norm()
     };
-    // stack entries: a vertex and the mesh edges of the segment leaving it
-    let mut st: Vec<(Vec2, Vec<u32>)> = Vec::with_capacity(n);
+    // stack entries: a vertex and the mesh edges of the segment leaving it, a range of
+    // `sources` and those of the segments merged into it (rare: no allocation otherwise)
+    struct Entry {
+        v: Vec2,
+        range: (u32, u32),
+        merged: Vec<u32>,
+    }
+    let merge = |into: &mut Entry, from: Entry| {
+        into.merged
+            .extend_from_slice(&sources[from.range.0 as usize..from.range.1 as usize]);
+        into.merged.extend(from.merged);
+    };
+    let mut st: Vec<Entry> = Vec::with_capacity(n);
     for (k, &v) in poly.iter().enumerate() {
-        let s = seg(k);
+        let e = Entry {
+            v,
+            range: seg(k),
+            merged: Vec::new(),
+        };
         if let Some(last) = st.last_mut() {
-            if last.0 == v {
-                last.1.extend(s);
+            if last.v == v {
+                merge(last, e);
                 continue;
             }
         }
-        while st.len() >= 2 && spike(st[st.len() - 2].0, st[st.len() - 1].0, v) {
-            if let Some((_, t)) = st.pop() {
+        while st.len() >= 2 && spike(st[st.len() - 2].v, st[st.len() - 1].v, v) {
+            if let Some(t) = st.pop() {
                 if let Some(last) = st.last_mut() {
-                    last.1.extend(t);
+                    merge(last, t);
                 }
             }
         }
-        st.push((v, s));
+        st.push(e);
     }
     // the wrap-around: last → first
     loop {
@@ -578,16 +593,16 @@ fn remove_spikes(
         if m < 4 {
             break;
         }
-        if st[m - 1].0 == st[0].0 || spike(st[m - 2].0, st[m - 1].0, st[0].0) {
-            if let Some((_, t)) = st.pop() {
+        if st[m - 1].v == st[0].v || spike(st[m - 2].v, st[m - 1].v, st[0].v) {
+            if let Some(t) = st.pop() {
                 if let Some(last) = st.last_mut() {
-                    last.1.extend(t);
+                    merge(last, t);
                 }
             }
-        } else if spike(st[m - 1].0, st[0].0, st[1].0) {
-            let (_, t) = st.remove(0);
+        } else if spike(st[m - 1].v, st[0].v, st[1].v) {
+            let t = st.remove(0);
             if let Some(last) = st.last_mut() {
-                last.1.extend(t);
+                merge(last, t);
             }
         } else {
             break;
@@ -598,15 +613,26 @@ fn remove_spikes(
         return (poly.to_vec(), offsets.to_vec(), sources.to_vec());
     }
     let mut out_offsets = Vec::with_capacity(st.len() + 1);
-    let mut out_sources = Vec::new();
+    let mut out_sources = Vec::with_capacity(sources.len());
     let mut outline = Vec::with_capacity(st.len());
     out_offsets.push(0u32);
-    for (v, mut s) in st {
+    for e in st {
+        let first = out_sources.len();
+        out_sources.extend_from_slice(&sources[e.range.0 as usize..e.range.1 as usize]);
+        out_sources.extend_from_slice(&e.merged);
+        let s = &mut out_sources[first..];
         s.sort_unstable();
-        s.dedup();
-        out_sources.extend(s);
+        // in place, as `Vec::dedup` on the tail
+        let mut kept = 0;
+        for i in 0..s.len() {
+            if kept == 0 || s[i] != s[kept - 1] {
+                s[kept] = s[i];
+                kept += 1;
+            }
+        }
+        out_sources.truncate(first + kept);
         out_offsets.push(out_sources.len() as u32);
-        outline.push(v);
+        outline.push(e.v);
     }
     (outline, out_offsets, out_sources)
 }
