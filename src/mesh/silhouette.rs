@@ -28,7 +28,7 @@ use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
 use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
-use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Extent};
+use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::Vec2;
 use crate::geometry::Vec3;
@@ -388,8 +388,14 @@ fn silhouette_walked_from(
         let cycles = outer_cycles(&segs);
         (segs, cycles)
     } else {
-        let (segs, starts, extent) = walk_segments(mesh, &sign, &edge_of, &grid);
-        let cycles = walk_outer_cycles(&segs, &extent, &starts);
+        let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
+        // the grid is monotonic: the box of all vertices on it
+        let bounds = (
+            [g(lo[0], origin[0]), g(lo[1], origin[1])],
+            [g(hi[0], origin[0]), g(hi[1], origin[1])],
+        );
+        let (segs, starts, layout) = walk_segments(mesh, &sign, &edge_of, &grid, bounds);
+        let cycles = layout.and_then(|l| walk_outer_cycles(&segs, l, &starts));
         (segs, cycles)
     };
     let cycles = cycles.ok_or_else(|| {
@@ -478,17 +484,20 @@ fn silhouette_walked_from(
 pub(crate) const WALK_MIN_SEGMENTS: usize = 256;
 
 /// The candidate segments on the grid, with, gathered in the same pass, where the walks
-/// start and the segments' [`Extent`]. The starts are the lowest-then-leftmost candidate end
-/// point of each set of triangles (of non-zero projected area) joined by shared corners. Each
-/// such set projects to a connected part of the union, so the lowest point of every piece of
-/// the projection is one of these points.
+/// start and the segments' [`Layout`] for the walk's grid (laid out from `bounds`, a box
+/// holding every vertex on the grid, and the lengths of a sample of the candidates; `None`
+/// if it cannot be). The starts are the lowest-then-leftmost candidate end point of each set
+/// of triangles (of non-zero projected area) joined by shared corners. Each such set
+/// projects to a connected part of the union, so the lowest point of every piece of the
+/// projection is one of these points.
 #[allow(clippy::type_complexity)]
 fn walk_segments(
     mesh: &Mesh,
     sign: &[i8],
     edge_of: &[u32],
     grid: &[[i64; 2]],
-) -> (Vec<([i64; 2], [i64; 2])>, Vec<[i64; 2]>, Extent) {
+    bounds: ([i64; 2], [i64; 2]),
+) -> (Vec<([i64; 2], [i64; 2])>, Vec<[i64; 2]>, Option<Layout>) {
     let per_view;
     let (comp, n) = if sign.contains(&0) {
         // triangles seen edge-on cover nothing and may be all that joins two parts
@@ -498,14 +507,23 @@ fn walk_segments(
         mesh.vertex_components()
     };
     let topo = mesh.topology();
+    let seg = |e: u32| {
+        let [v, w] = topo.ends[e as usize];
+        (grid[v as usize], grid[w as usize])
+    };
+    // a few thousand candidates tell the lengths well enough
+    let every = (edge_of.len() / LENGTH_SAMPLE).max(1);
+    let sample = edge_of.iter().step_by(every).map(|&e| seg(e));
+    let mut layout = Layout::new(bounds.0, bounds.1, edge_of.len(), sample);
     let mut low: Vec<Option<[i64; 2]>> = vec![None; n as usize];
-    let mut extent = Extent::default();
     let segs = edge_of
         .iter()
         .map(|&e| {
-            let [v, w] = topo.ends[e as usize];
-            let (a, b) = (grid[v as usize], grid[w as usize]);
-            extent.add(a, b);
+            let v = topo.ends[e as usize][0];
+            let (a, b) = seg(e);
+            if let Some(l) = layout.as_mut() {
+                l.add(a, b);
+            }
             if a != b {
                 if let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) {
                     for p in [a, b] {
@@ -519,8 +537,11 @@ fn walk_segments(
             (a, b)
         })
         .collect();
-    (segs, low.into_iter().flatten().collect(), extent)
+    (segs, low.into_iter().flatten().collect(), layout)
 }
+
+/// About how many candidates [`walk_segments`] measures to lay out the walk's grid.
+const LENGTH_SAMPLE: usize = 4096;
 
 /// Sine of the turn below which a reversal of direction at a vertex is a spike of zero width.
 const SPIKE_SINE: f64 = 1e-9;

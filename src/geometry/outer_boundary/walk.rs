@@ -268,68 +268,51 @@ fn compressed(
     (start, items)
 }
 
-/// The bounding box of segments and their numbers by the bit length of their padded extent,
-/// from which the walk's grid is laid out: gathered, segment after segment, where the
-/// segments are made (one pass over them fewer).
-#[derive(Debug, Clone)]
-pub(crate) struct Extent {
-    lo: IPoint,
-    hi: IPoint,
-    /// four interleaved counts: most segments have one of a few lengths, and a single count
-    /// would wait on its last increment
-    by_length: [[u32; 64]; 4],
-    n: usize,
+/// The walk's coarse grid laid out, and each segment's place in it ([`Layout::add`]),
+/// gathered segment after segment where the segments are made: no pass over them of its own.
+pub(crate) struct Layout {
+    coarse: Lattice,
+    /// per row, four interleaved counts: segments of one cell tend to come together, and a
+    /// single count would wait on its last increment
+    counts: Vec<[u32; 4]>,
+    /// per segment, the coarse cell of a short segment's lower left corner, or row `n` (not
+    /// listed there) for the long ones, which go apart, and zero-length ones, which no walk
+    /// meets; and whether the segment reaches into the next cells right (bit 30) and up
+    /// (bit 31) within the margin of the roots' test
+    key: Vec<u32>,
+    long: Vec<u32>,
+    block: [u32; 64],
+    in_block: usize,
 }
 
-impl Default for Extent {
-    fn default() -> Self {
-        Self {
-            lo: [i64::MAX; 2],
-            hi: [i64::MIN; 2],
-            by_length: [[0; 64]; 4],
-            n: 0,
-        }
-    }
-}
-
-impl Extent {
-    #[inline(always)]
-    pub(crate) fn add(&mut self, a: IPoint, b: IPoint) {
-        for k in 0..2 {
-            self.lo[k] = self.lo[k].min(a[k]).min(b[k]);
-            self.hi[k] = self.hi[k].max(a[k]).max(b[k]);
-        }
-        let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
-        self.by_length[self.n & 3][(64 - e.leading_zeros()) as usize & 63] += 1;
-        self.n += 1;
-    }
-
-    #[cfg(test)]
-    pub(crate) fn of(segs: &[(IPoint, IPoint)]) -> Self {
-        let mut e = Self::default();
-        for &(a, b) in segs {
-            e.add(a, b);
-        }
-        e
-    }
-}
-
-impl SegmentGrid {
-    /// `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`] or no segment
-    /// has a length.
-    fn new(segs: &[(IPoint, IPoint)], extent: &Extent) -> Option<Self> {
-        let (lo, hi) = (extent.lo, extent.hi);
-        let by_length: [usize; 64] =
-            std::array::from_fn(|l| extent.by_length.iter().map(|c| c[l] as usize).sum());
+impl Layout {
+    /// Coarse cells for `count` segments inside `[lo, hi]`, of which `sample` is a sample
+    /// (or all): cells of about [`SEGMENTS_PER_CELL`] segments on average over the box, and
+    /// no smaller than the padded extent of [`SHORT_SHARE`] of the sample's segments. `None`
+    /// if a coordinate is beyond [`super::exact::COORD_LIMIT`].
+    pub(crate) fn new(
+        lo: IPoint,
+        hi: IPoint,
+        count: usize,
+        sample: impl Iterator<Item = (IPoint, IPoint)>,
+    ) -> Option<Self> {
         let lim = super::exact::COORD_LIMIT;
-        if segs.is_empty() || lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim {
+        if lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim || lo[0] > hi[0] {
             return None;
+        }
+        // segments by the bit length of their padded extent
+        let mut by_length = [0usize; 64];
+        let mut sampled = 0;
+        for (a, b) in sample {
+            let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
+            by_length[(64 - e.leading_zeros()) as usize & 63] += 1;
+            sampled += 1;
         }
         let ext = [
             (hi[0] - lo[0] + 4 * PAD) as f64,
             (hi[1] - lo[1] + 4 * PAD) as f64,
         ];
-        let cells = (segs.len() as f64 / SEGMENTS_PER_CELL).max(1.0);
+        let cells = (count as f64 / SEGMENTS_PER_CELL).max(1.0);
         let h = (ext[0] * ext[1] / cells)
             .sqrt()
             .max(ext[0].max(ext[1]) / 1024.0)
@@ -337,7 +320,7 @@ impl SegmentGrid {
         // cells of 2^s hold every extent of bit length <= s
         let mut fit = 0;
         let mut s_len = 0;
-        while s_len < 63 && (fit as f64) < SHORT_SHARE * segs.len() as f64 {
+        while s_len < 63 && (fit as f64) < SHORT_SHARE * sampled as f64 {
             fit += by_length[s_len];
             s_len += 1;
         }
@@ -352,40 +335,85 @@ impl SegmentGrid {
             nx: ((hi[0] + 2 * PAD - x0) >> shift) as usize + 1,
             ny: ((hi[1] + 2 * PAD - y0) >> shift) as usize + 1,
         };
-        let n = coarse.nx * coarse.ny;
-        let (nx, cell) = (coarse.nx, 1i64 << shift);
-        // the coarse cell of each short segment's lower left corner, or row `n` (not
-        // listed there) for the long ones, which go apart, and zero-length ones, which no
-        // walk meets; without branches (long and short ones are mixed at random), with four
-        // interleaved counts per row as for the lengths. The segments lie inside the
-        // lattice (it is laid out from their extent): no clamping
-        let mut counts = vec![[0u32; 4]; n + 1];
-        // the row, and whether the segment reaches into the next cells right (bit 30) and up
-        // (bit 31) within the margin of the roots' test
-        let mut key: Vec<u32> = Vec::with_capacity(segs.len());
-        let mut long: Vec<u32> = Vec::new();
-        let mut block = [0u32; 64];
-        for (c, chunk) in segs.chunks(64).enumerate() {
-            let mut m = 0;
-            for (i, &(a, b)) in chunk.iter().enumerate() {
-                let (xl, yl) = (a[0].min(b[0]), a[1].min(b[1]));
-                let (xh, yh) = (a[0].max(b[0]), a[1].max(b[1]));
-                let fits = (xh - xl + 2 * PAD < cell) & (yh - yl + 2 * PAD < cell);
-                let length = (a[0] != b[0]) | (a[1] != b[1]);
-                let (cx, cy) = ((xl - PAD - x0) >> shift, (yl - PAD - y0) >> shift);
-                // a select, not a branch
-                let k = n
-                    ^ ((cy as usize * nx + cx as usize) ^ n)
-                        & ((fits & length) as usize).wrapping_neg();
-                counts[k][i & 3] += 1;
-                let right = xh >= x0 + ((cx + 1) << shift) - ROOT_MARGIN;
-                let up = yh >= y0 + ((cy + 1) << shift) - ROOT_MARGIN;
-                key.push(k as u32 | (right as u32) << 30 | (up as u32) << 31);
-                block[m] = (c * 64 + i) as u32;
-                m += (!fits & length) as usize;
+        Some(Self {
+            counts: vec![[0u32; 4]; coarse.nx * coarse.ny + 1],
+            coarse,
+            key: Vec::with_capacity(count),
+            long: Vec::new(),
+            block: [0; 64],
+            in_block: 0,
+        })
+    }
+
+    /// The layout of `segs`, from their bounding box and lengths.
+    #[cfg(test)]
+    pub(crate) fn of(segs: &[(IPoint, IPoint)]) -> Option<Self> {
+        let (mut lo, mut hi) = if segs.is_empty() {
+            ([0; 2], [0; 2])
+        } else {
+            ([i64::MAX; 2], [i64::MIN; 2])
+        };
+        for (a, b) in segs {
+            for k in 0..2 {
+                lo[k] = lo[k].min(a[k]).min(b[k]);
+                hi[k] = hi[k].max(a[k]).max(b[k]);
             }
-            long.extend_from_slice(&block[..m]);
         }
+        let mut layout = Self::new(lo, hi, segs.len(), segs.iter().copied())?;
+        for &(a, b) in segs {
+            layout.add(a, b);
+        }
+        Some(layout)
+    }
+
+    /// The next segment's place (inside the box given to [`Layout::new`]); without
+    /// branches: long and short ones are mixed at random.
+    #[inline(always)]
+    pub(crate) fn add(&mut self, a: IPoint, b: IPoint) {
+        let c = &self.coarse;
+        let (shift, n, nx) = (c.shift, c.nx * c.ny, c.nx);
+        let cell = 1i64 << shift;
+        let i = self.key.len();
+        let (xl, yl) = (a[0].min(b[0]), a[1].min(b[1]));
+        let (xh, yh) = (a[0].max(b[0]), a[1].max(b[1]));
+        let fits = (xh - xl + 2 * PAD < cell) & (yh - yl + 2 * PAD < cell);
+        let length = (a[0] != b[0]) | (a[1] != b[1]);
+        // inside the lattice: no clamping
+        let (cx, cy) = ((xl - PAD - c.x0) >> shift, (yl - PAD - c.y0) >> shift);
+        // a select, not a branch
+        let k =
+            n ^ ((cy as usize * nx + cx as usize) ^ n) & ((fits & length) as usize).wrapping_neg();
+        self.counts[k][i & 3] += 1;
+        let right = xh >= c.x0 + ((cx + 1) << shift) - ROOT_MARGIN;
+        let up = yh >= c.y0 + ((cy + 1) << shift) - ROOT_MARGIN;
+        self.key
+            .push(k as u32 | (right as u32) << 30 | (up as u32) << 31);
+        self.block[self.in_block] = i as u32;
+        self.in_block += (!fits & length) as usize;
+        if self.in_block == 64 {
+            self.long.extend_from_slice(&self.block);
+            self.in_block = 0;
+        }
+    }
+}
+
+impl SegmentGrid {
+    /// `None` if no segment has a length.
+    fn new(segs: &[(IPoint, IPoint)], layout: Layout) -> Option<Self> {
+        let Layout {
+            coarse,
+            counts,
+            key,
+            mut long,
+            block,
+            in_block,
+        } = layout;
+        if segs.is_empty() || key.len() != segs.len() {
+            return None;
+        }
+        long.extend_from_slice(&block[..in_block]);
+        let n = coarse.nx * coarse.ny;
+        let nx = coarse.nx;
         let mut start = vec![0u32; n + 2];
         for k in 0..=n {
             start[k + 1] = start[k] + counts[k].iter().sum::<u32>();
@@ -1134,22 +1162,21 @@ impl<'a> Walker<'a> {
 /// removed) are left out. End point `k` of segment `i` is [`Origin::End`]`(i, k == 1)`,
 /// crossings are [`Origin::Cross`], as in [`super::exact::outer_cycles`].
 ///
-/// `extent` is that of `segments` ([`Extent::add`] of each).
+/// `layout` holds the place of each of `segments` ([`Layout::add`]).
 ///
 /// Returns `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`], a start is
 /// not an end point of a segment, or a walk does not close (which exact predicates rule out;
 /// it guards against a logic error, not against input).
 pub(crate) fn walk_outer_cycles(
     segments: &[(IPoint, IPoint)],
-    extent: &Extent,
+    layout: Layout,
     starts: &[IPoint],
 ) -> Option<Vec<Cycle>> {
     let segs = segments;
     if segs.is_empty() {
         return Some(Vec::new());
     }
-    debug_assert_eq!(extent.n, segs.len());
-    let grid = SegmentGrid::new(segs, extent)?;
+    let grid = SegmentGrid::new(segs, layout)?;
     let mut w = Walker {
         grid,
         segs,
@@ -1295,7 +1322,8 @@ mod tests {
     fn same_outer_boundary(segs: &[(IPoint, IPoint)], what: &str) {
         let full = top_level(&outer_cycles(segs).unwrap());
         let walked = top_level(
-            &walk_outer_cycles(segs, &Extent::of(segs), &component_starts(segs))
+            &Layout::of(segs)
+                .and_then(|l| walk_outer_cycles(segs, l, &component_starts(segs)))
                 .unwrap_or_else(|| panic!("{what}: the walk failed")),
         );
         assert_eq!(full.len(), walked.len(), "{what}: number of outer cycles");
