@@ -162,9 +162,10 @@ struct SegmentGrid {
     ids: Vec<u32>,
     boxes: Vec<[f32; 4]>,
     /// the four children's lists while a node is split
-    scratch: [Vec<u32>; 4],
+    /// per list entry of a node that has been split, the quadrants its segment may meet
+    /// (bit q)
+    quad: Vec<u8>,
     crossing: Vec<u32>,
-    mask: Vec<u8>,
 }
 
 /// A quadtree node: the square `[x0, x0 + 2^shift) × [y0, y0 + 2^shift)`, its list
@@ -178,6 +179,8 @@ struct Node {
     lo: u32,
     hi: u32,
     split: bool,
+    /// whether `quad` holds the quadrants of this node's segments
+    classified: bool,
     child: [u32; 4],
 }
 
@@ -457,9 +460,8 @@ impl SegmentGrid {
             // segments (memory reserved and not used is not touched)
             ids: Vec::with_capacity(2 * segs.len() + 1024),
             boxes: Vec::with_capacity(2 * segs.len() + 1024),
-            scratch: Default::default(),
+            quad: Vec::with_capacity(2 * segs.len() + 1024),
             crossing: Vec::new(),
-            mask: Vec::new(),
         })
     }
 
@@ -473,6 +475,7 @@ impl SegmentGrid {
             lo: lo as u32,
             hi: hi as u32,
             split: (hi - lo) as u32 > LEAF && depth < MAX_DEPTH && shift > 3,
+            classified: false,
             child: [u32::MAX; 4],
         });
         (self.nodes.len() - 1) as u32
@@ -534,6 +537,7 @@ impl SegmentGrid {
         }
         self.ids.truncate(end);
         self.boxes.truncate(end);
+        self.quad.resize(end, 0);
         self.crossing = near;
         let id = self.push_node((x0, y0, shift, 0), lo);
         self.root[k] = id;
@@ -570,7 +574,7 @@ impl SegmentGrid {
             let qy = ((y - n.y0) >> h).clamp(0, 1);
             let q = (qy * 2 + qx) as usize;
             if n.child[q] == u32::MAX {
-                self.split(segs, id);
+                self.child(segs, id, q);
             }
             id = self.nodes[id].child[q] as usize;
         }
@@ -600,82 +604,82 @@ impl SegmentGrid {
         n
     }
 
-    /// Lists the four children of node `id` from its list: a segment goes to the quadrants
-    /// its padded box meets and, when that is more than one and it is longer than a
-    /// quadrant, whose squares its line passes near ([`line_near_square`]). Box tests over
-    /// the whole list, line tests over the segments that need one, then each child's list in
-    /// the parent's order, all without data-dependent branches.
-    fn split(&mut self, segs: &[(IPoint, IPoint)], id: usize) {
+    /// Lists child `q` of node `id` from its list. When a first child is asked for, each
+    /// segment of the list is given the quadrants it may meet (`quad`): those its padded box
+    /// meets and, when that is more than one and it is longer than a quadrant, whose squares
+    /// its line passes near ([`line_near_square`]); box tests over the whole list, then line
+    /// tests over the segments that need one. A child's list is then taken in the parent's
+    /// order, all without data-dependent branches; children the walk never enters are never
+    /// listed.
+    fn child(&mut self, segs: &[(IPoint, IPoint)], id: usize, q: usize) {
         let n = self.nodes[id];
         let h = n.shift - 1;
         let w = 1i64 << h;
         let (xm, ym) = (n.x0 + w, n.y0 + w);
-        let (left, right) = ((xm + PAD) as f32, (xm - PAD) as f32);
-        let (below, above) = ((ym + PAD) as f32, (ym - PAD) as f32);
         let (lo, hi) = (n.lo as usize, n.hi as usize);
-        // positions in the parent's list, per quadrant (written without branches)
-        let mut at = std::mem::take(&mut self.scratch);
-        for q in &mut at {
-            if q.len() < hi - lo {
-                q.resize(hi - lo, 0);
+        if !n.classified {
+            let (left, right) = ((xm + PAD) as f32, (xm - PAD) as f32);
+            let (below, above) = ((ym + PAD) as f32, (ym - PAD) as f32);
+            let mut crossing = std::mem::take(&mut self.crossing);
+            if crossing.len() < hi - lo {
+                crossing.resize(hi - lo, 0);
             }
-        }
-        // per position, the quadrants met by box (bit q); the segments whose boxes meet more
-        // than one collected for the line test; then the positions per quadrant, in order
-        let mut mask = std::mem::take(&mut self.mask);
-        let mut crossing = std::mem::take(&mut self.crossing);
-        if mask.len() < hi - lo {
-            mask.resize(hi - lo, 0);
-            crossing.resize(hi - lo, 0);
-        }
-        let mut many = 0;
-        for (k, bx) in self.boxes[lo..hi].iter().enumerate() {
-            let (l, rt) = (bx[0] <= left, bx[1] >= right);
-            let (b, t) = (bx[2] <= below, bx[3] >= above);
-            mask[k] = (b & l) as u8
-                | ((b & rt) as u8) << 1
-                | ((t & l) as u8) << 2
-                | ((t & rt) as u8) << 3;
-            crossing[many] = k as u32;
-            many += ((l & rt) | (b & t)) as usize;
-        }
-        // the quadrants' centres and the padded half width
-        let r = (w / 2 + PAD) as f64;
-        let cx = [(n.x0 + w / 2) as f64, (xm + w / 2) as f64];
-        let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
-        for &k in &crossing[..many] {
-            let (a, e) = segs[self.ids[lo + k as usize] as usize];
-            let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
-            let long = dx.abs().max(dy.abs()) > w as f64;
-            let (ax, ay) = (a[0] as f64, a[1] as f64);
-            let mut keep = 0u8;
-            for q in 0..4 {
-                let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
-                keep |= ((!long | line_near_square(dx, dy, ux, uy, r)) as u8) << q;
+            let mut many = 0;
+            for (k, (bx, m)) in self.boxes[lo..hi]
+                .iter()
+                .zip(&mut self.quad[lo..hi])
+                .enumerate()
+            {
+                let (l, rt) = (bx[0] <= left, bx[1] >= right);
+                let (b, t) = (bx[2] <= below, bx[3] >= above);
+                *m = (b & l) as u8
+                    | ((b & rt) as u8) << 1
+                    | ((t & l) as u8) << 2
+                    | ((t & rt) as u8) << 3;
+                crossing[many] = k as u32;
+                many += ((l & rt) | (b & t)) as usize;
             }
-            mask[k as usize] &= keep;
-        }
-        let mut len = [0usize; 4];
-        for (k, &m) in mask[..hi - lo].iter().enumerate() {
-            for q in 0..4 {
-                at[q][len[q]] = k as u32;
-                len[q] += ((m >> q) & 1) as usize;
-            }
-        }
-        self.mask = mask;
-        self.crossing = crossing;
-        for q in 0..4 {
-            let first = self.ids.len();
-            for &k in &at[q][..len[q]] {
+            // the quadrants' centres and the padded half width
+            let r = (w / 2 + PAD) as f64;
+            let cx = [(n.x0 + w / 2) as f64, (xm + w / 2) as f64];
+            let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
+            for &k in &crossing[..many] {
                 let j = lo + k as usize;
-                self.ids.push(self.ids[j]);
-                self.boxes.push(self.boxes[j]);
+                let (a, e) = segs[self.ids[j] as usize];
+                let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
+                let long = dx.abs().max(dy.abs()) > w as f64;
+                let (ax, ay) = (a[0] as f64, a[1] as f64);
+                let mut keep = 0u8;
+                for q in 0..4 {
+                    let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
+                    keep |= ((!long | line_near_square(dx, dy, ux, uy, r)) as u8) << q;
+                }
+                self.quad[j] &= keep;
             }
-            let (qx, qy) = ((q & 1) as i64, (q >> 1) as i64);
-            let c = self.push_node((n.x0 + (qx << h), n.y0 + (qy << h), h, n.depth + 1), first);
-            self.nodes[id].child[q] = c;
+            self.crossing = crossing;
+            self.nodes[id].classified = true;
         }
-        self.scratch = at;
+        // the positions of the child's segments in the parent's list, then the list
+        let mut at = std::mem::take(&mut self.crossing);
+        if at.len() < hi - lo {
+            at.resize(hi - lo, 0);
+        }
+        let mut len = 0;
+        for (k, &m) in self.quad[lo..hi].iter().enumerate() {
+            at[len] = k as u32;
+            len += ((m >> q) & 1) as usize;
+        }
+        let first = self.ids.len();
+        for &k in &at[..len] {
+            let j = lo + k as usize;
+            self.ids.push(self.ids[j]);
+            self.boxes.push(self.boxes[j]);
+        }
+        self.quad.resize(self.ids.len(), 0);
+        self.crossing = at;
+        let (qx, qy) = ((q & 1) as i64, (q >> 1) as i64);
+        let c = self.push_node((n.x0 + (qx << h), n.y0 + (qy << h), h, n.depth + 1), first);
+        self.nodes[id].child[q] = c;
     }
 }
 
