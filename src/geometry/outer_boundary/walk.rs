@@ -157,8 +157,8 @@ struct SegmentGrid {
     nodes: Vec<Node>,
     /// the leaf found last (`u32::MAX`: none yet)
     last: u32,
-    /// the nodes' lists: segment numbers, and their padded boxes `[x_lo, x_hi, y_lo, y_hi]`
-    /// widened to `f32` (scans reject by box from contiguous memory)
+    /// the nodes' lists: segment numbers, and their padded boxes widened to `f32`
+    /// ([`box32`]; scans reject by box from contiguous memory)
     ids: Vec<u32>,
     boxes: Vec<[f32; 4]>,
     /// the four children's lists while a node is split
@@ -206,7 +206,7 @@ fn line_near_square(dx: f64, dy: f64, ux: f64, uy: f64, r: f64) -> bool {
 fn meets_square(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -> bool {
     let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
     let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
-    let boxed = !((bx[1] < qx0) | (bx[0] > qx1) | (bx[3] < qy0) | (bx[2] > qy1));
+    let boxed = !((-bx[2] < qx0) | (bx[0] > qx1) | (-bx[3] < qy0) | (bx[1] > qy1));
     let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
     let short = dx.abs().max(dy.abs()) <= w as f64;
     let half = w as f64 * 0.5;
@@ -217,7 +217,9 @@ fn meets_square(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -
     boxed & (short | line_near_square(dx, dy, ux, uy, half + PAD as f64))
 }
 
-/// The padded box of segment `a b`, rounded outward to `f32`.
+/// The padded box of segment `a b`, rounded outward to `f32`, as `[x_lo, y_lo, -x_hi,
+/// -y_hi]` (so that one comparison of four lanes tells whether it misses a query box, see
+/// [`box_misses`]).
 #[inline]
 fn box32(a: IPoint, b: IPoint) -> [f32; 4] {
     // |x| <= 2^41: the f32 rounding error is below 2^18 <= |x| 2^-23; widen by twice that
@@ -231,25 +233,25 @@ fn box32(a: IPoint, b: IPoint) -> [f32; 4] {
     };
     [
         lo(a[0].min(b[0])),
-        hi(a[0].max(b[0])),
         lo(a[1].min(b[1])),
-        hi(a[1].max(b[1])),
+        -hi(a[0].max(b[0])),
+        -hi(a[1].max(b[1])),
     ]
 }
 
-/// Whether a box from [`box32`] misses the query box `[lo, hi]` (no branches: the scans
-/// run it on every listed segment).
+/// Whether a box from [`box32`] misses a query box from [`query32`]: some lane of the one
+/// is above that of the other (no branches: the scans run it on every listed segment).
 #[inline(always)]
-fn box_misses(b: &[f32; 4], lo: [f32; 2], hi: [f32; 2]) -> bool {
-    (b[1] < lo[0]) | (b[0] > hi[0]) | (b[3] < lo[1]) | (b[2] > hi[1])
+fn box_misses(b: &[f32; 4], q: &[f32; 4]) -> bool {
+    (b[0] > q[0]) | (b[1] > q[1]) | (b[2] > q[2]) | (b[3] > q[3])
 }
 
-/// A query box rounded outward to `f32`.
+/// The query box `[lo, hi]` rounded outward to `f32`, as `[x_hi, y_hi, -x_lo, -y_lo]`.
 #[inline]
-fn query32(lo: Vec2, hi: Vec2) -> ([f32; 2], [f32; 2]) {
+fn query32(lo: Vec2, hi: Vec2) -> [f32; 4] {
     let down = |x: f64| (x - x.abs() * 2.5e-7 - 1.0) as f32;
     let up = |x: f64| (x + x.abs() * 2.5e-7 + 1.0) as f32;
-    ([down(lo.x), down(lo.y)], [up(hi.x), up(hi.y)])
+    [up(hi.x), up(hi.y), -down(lo.x), -down(lo.y)]
 }
 
 /// Compressed rows from `(row, item)` pairs given by `each`, twice (count, then fill).
@@ -582,24 +584,18 @@ impl SegmentGrid {
 }
 
 impl SegmentGrid {
-    /// The positions in `i0..i1` of the listed segments whose boxes meet the query box
-    /// `[lo, hi]`, into `out[..n]`; returns `n`. Without branches: whether a box is met is
-    /// as good as random along a list.
+    /// The positions in `i0..i1` of the listed segments whose boxes meet the query box `q`
+    /// ([`query32`]), into `out[..n]`; returns `n`. Without branches: whether a box is met
+    /// is as good as random along a list.
     #[inline]
-    fn met(
-        &self,
-        (i0, i1): (usize, usize),
-        lo: [f32; 2],
-        hi: [f32; 2],
-        out: &mut Vec<u32>,
-    ) -> usize {
+    fn met(&self, (i0, i1): (usize, usize), q: &[f32; 4], out: &mut Vec<u32>) -> usize {
         if out.len() < i1 - i0 {
             out.resize(i1 - i0, 0);
         }
         let mut n = 0;
         for (i, b) in (i0..i1).zip(&self.boxes[i0..i1]) {
             out[n] = i as u32;
-            n += !box_misses(b, lo, hi) as usize;
+            n += !box_misses(b, q) as usize;
         }
         n
     }
@@ -630,8 +626,8 @@ impl SegmentGrid {
                 .zip(&mut self.quad[lo..hi])
                 .enumerate()
             {
-                let (l, rt) = (bx[0] <= left, bx[1] >= right);
-                let (b, t) = (bx[2] <= below, bx[3] >= above);
+                let (l, rt) = (bx[0] <= left, -bx[2] >= right);
+                let (b, t) = (bx[1] <= below, -bx[3] >= above);
                 *m = (b & l) as u8
                     | ((b & rt) as u8) << 1
                     | ((t & l) as u8) << 2
@@ -863,9 +859,9 @@ impl<'a> Walker<'a> {
         let mut end: Option<(Origin, IPoint)> = None;
         let mut through: Option<u32> = None;
         let (range, _) = self.grid.leaf(self.segs, approx.x as i64, approx.y as i64);
-        let (lo, hi) = query32(approx, approx);
+        let q = query32(approx, approx);
         let mut met = std::mem::take(&mut self.met);
-        let n = self.grid.met(range, lo, hi, &mut met);
+        let n = self.grid.met(range, &q, &mut met);
         for &i in &met[..n] {
             let u = self.grid.ids[i as usize];
             let (c, e) = self.segs[u as usize];
@@ -946,9 +942,9 @@ impl<'a> Walker<'a> {
             let exit = exit_x.min(exit_y).max(t);
             // the piece of the carrier in this leaf, up to the best event so far
             let end = fa + d * exit.min(best.f).min(1.0);
-            let (lo, hi) = query32(p.inf(&end) - pad, p.sup(&end) + pad);
+            let q = query32(p.inf(&end) - pad, p.sup(&end) + pad);
             let mut met = std::mem::take(&mut self.met);
-            let n = self.grid.met(range, lo, hi, &mut met);
+            let n = self.grid.met(range, &q, &mut met);
             // the segments not tested yet on this carrier, then those of them whose end
             // points are not both strictly on one side of its line (both in place, in order
             // and without branches), are tested in full
