@@ -28,7 +28,7 @@ use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
 use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
-use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout};
+use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout, Segments};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::Vec2;
 use crate::geometry::Vec3;
@@ -377,7 +377,7 @@ fn silhouette_walked_from(
             edge_of.push(e);
         }
     }
-    let (segs, cycles) = if edge_of.len() < walk_min {
+    let cycles = if edge_of.len() < walk_min {
         let segs: Vec<([i64; 2], [i64; 2])> = edge_of
             .iter()
             .map(|&e| {
@@ -385,8 +385,7 @@ fn silhouette_walked_from(
                 (grid[a as usize], grid[b as usize])
             })
             .collect();
-        let cycles = outer_cycles(&segs);
-        (segs, cycles)
+        outer_cycles(&segs)
     } else {
         let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
         // the grid is monotonic: the box of all vertices on it
@@ -394,9 +393,12 @@ fn silhouette_walked_from(
             [g(lo[0], origin[0]), g(lo[1], origin[1])],
             [g(hi[0], origin[0]), g(hi[1], origin[1])],
         );
-        let (segs, starts, layout) = walk_segments(mesh, &sign, &edge_of, &grid, bounds);
-        let cycles = layout.and_then(|l| walk_outer_cycles(&segs, l, &starts));
-        (segs, cycles)
+        let (ends, starts, layout) = walk_segments(mesh, &sign, &edge_of, &grid, bounds);
+        let segs = Segments {
+            points: &grid,
+            ends: &ends,
+        };
+        layout.and_then(|l| walk_outer_cycles(segs, l, &starts))
     };
     let cycles = cycles.ok_or_else(|| {
         Error::numerical(
@@ -451,7 +453,7 @@ fn silhouette_walked_from(
         remove_spikes(&polys[best], &cycle.offsets, &cycle.sources);
     let mut rim: Vec<[Vec3; 2]> = Vec::new();
     // per candidate, its number among the rim edges (in the order first met), or u32::MAX
-    let mut rim_id: Vec<u32> = vec![u32::MAX; segs.len()];
+    let mut rim_id: Vec<u32> = vec![u32::MAX; edge_of.len()];
     let mut sources: Vec<u32> = Vec::with_capacity(edge_sources.len());
     for &s in &edge_sources {
         let id = &mut rim_id[s as usize];
@@ -474,7 +476,7 @@ fn silhouette_walked_from(
         pieces: kept.len(),
         area: areas[best],
         rotation: *rotation,
-        candidates: segs.len(),
+        candidates: edge_of.len(),
     })
 }
 
@@ -483,13 +485,13 @@ fn silhouette_walked_from(
 /// two agree, and below this size the full arrangement is as fast.
 pub(crate) const WALK_MIN_SEGMENTS: usize = 256;
 
-/// The candidate segments on the grid, with, gathered in the same pass, where the walks
-/// start and the segments' [`Layout`] for the walk's grid (laid out from `bounds`, a box
-/// holding every vertex on the grid, and the lengths of a sample of the candidates; `None`
-/// if it cannot be). The starts are the lowest-then-leftmost candidate end point of each set
-/// of triangles (of non-zero projected area) joined by shared corners. Each such set
-/// projects to a connected part of the union, so the lowest point of every piece of the
-/// projection is one of these points.
+/// The candidate segments as pairs of vertices (of `grid`), with, gathered in the same pass,
+/// where the walks start and the segments' [`Layout`] for the walk's grid (laid out from
+/// `bounds`, a box holding every vertex on the grid, and the lengths of a sample of the
+/// candidates; `None` if it cannot be). The starts are the lowest-then-leftmost candidate end
+/// point of each set of triangles (of non-zero projected area) joined by shared corners. Each
+/// such set projects to a connected part of the union, so the lowest point of every piece of
+/// the projection is one of these points.
 #[allow(clippy::type_complexity)]
 fn walk_segments(
     mesh: &Mesh,
@@ -497,7 +499,7 @@ fn walk_segments(
     edge_of: &[u32],
     grid: &[[i64; 2]],
     bounds: ([i64; 2], [i64; 2]),
-) -> (Vec<([i64; 2], [i64; 2])>, Vec<[i64; 2]>, Option<Layout>) {
+) -> (Vec<[u32; 2]>, Vec<[i64; 2]>, Option<Layout>) {
     let per_view;
     let (comp, n) = if sign.contains(&0) {
         // triangles seen edge-on cover nothing and may be all that joins two parts
@@ -516,11 +518,11 @@ fn walk_segments(
     let sample = edge_of.iter().step_by(every).map(|&e| seg(e));
     let mut layout = Layout::new(bounds.0, bounds.1, edge_of.len(), sample);
     let mut low: Vec<Option<[i64; 2]>> = vec![None; n as usize];
-    let segs = edge_of
+    let ends = edge_of
         .iter()
         .map(|&e| {
-            let v = topo.ends[e as usize][0];
-            let (a, b) = seg(e);
+            let [v, w] = topo.ends[e as usize];
+            let (a, b) = (grid[v as usize], grid[w as usize]);
             if let Some(l) = layout.as_mut() {
                 l.add(a, b);
             }
@@ -534,10 +536,10 @@ fn walk_segments(
                     }
                 }
             }
-            (a, b)
+            [v, w]
         })
         .collect();
-    (segs, low.into_iter().flatten().collect(), layout)
+    (ends, low.into_iter().flatten().collect(), layout)
 }
 
 /// About how many candidates [`walk_segments`] measures to lay out the walk's grid.

@@ -273,6 +273,30 @@ fn compressed(
     (start, items)
 }
 
+/// Segments as pairs of points of a shared list (a mesh's vertices on the grid): 8 bytes a
+/// segment where their coordinates would take 32, and the walk reads them at random.
+#[derive(Clone, Copy)]
+pub(crate) struct Segments<'a> {
+    pub(crate) points: &'a [IPoint],
+    pub(crate) ends: &'a [[u32; 2]],
+}
+
+impl Segments<'_> {
+    #[inline(always)]
+    fn get(&self, u: u32) -> (IPoint, IPoint) {
+        let [a, b] = self.ends[u as usize];
+        (self.points[a as usize], self.points[b as usize])
+    }
+
+    fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+}
+
 /// The walk's coarse grid laid out, and each segment's place in it ([`Layout::add`]),
 /// gathered segment after segment where the segments are made: no pass over them of its own.
 pub(crate) struct Layout {
@@ -352,20 +376,21 @@ impl Layout {
 
     /// The layout of `segs`, from their bounding box and lengths.
     #[cfg(test)]
-    pub(crate) fn of(segs: &[(IPoint, IPoint)]) -> Option<Self> {
+    pub(crate) fn of(segs: Segments) -> Option<Self> {
+        let all = (0..segs.len() as u32).map(|u| segs.get(u));
         let (mut lo, mut hi) = if segs.is_empty() {
             ([0; 2], [0; 2])
         } else {
             ([i64::MAX; 2], [i64::MIN; 2])
         };
-        for (a, b) in segs {
+        for (a, b) in all.clone() {
             for k in 0..2 {
                 lo[k] = lo[k].min(a[k]).min(b[k]);
                 hi[k] = hi[k].max(a[k]).max(b[k]);
             }
         }
-        let mut layout = Self::new(lo, hi, segs.len(), segs.iter().copied())?;
-        for &(a, b) in segs {
+        let mut layout = Self::new(lo, hi, segs.len(), all.clone())?;
+        for (a, b) in all {
             layout.add(a, b);
         }
         Some(layout)
@@ -404,7 +429,7 @@ impl Layout {
 
 impl SegmentGrid {
     /// `None` if no segment has a length.
-    fn new(segs: &[(IPoint, IPoint)], layout: Layout) -> Option<Self> {
+    fn new(segs: Segments, layout: Layout) -> Option<Self> {
         let Layout {
             coarse,
             counts,
@@ -440,7 +465,7 @@ impl SegmentGrid {
         let all = [0, coarse.nx - 1, 0, coarse.ny - 1];
         let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(4 * long.len());
         for &i in &long {
-            let (a, b) = segs[i as usize];
+            let (a, b) = segs.get(i);
             coarse.cover(a, b, all, |r, c| pairs.push(((r * nx + c) as u32, i)));
         }
         let (long_start, long_items) = compressed(n, |push| {
@@ -485,7 +510,7 @@ impl SegmentGrid {
 
     /// The quadtree root of coarse cell `k`, listed from the short segments cornered in it
     /// or in the cells below and to the left, and the long ones listed in it.
-    fn root_of(&mut self, segs: &[(IPoint, IPoint)], k: usize) -> u32 {
+    fn root_of(&mut self, segs: Segments, k: usize) -> u32 {
         if self.root[k] != u32::MAX {
             return self.root[k];
         }
@@ -531,7 +556,7 @@ impl SegmentGrid {
         self.boxes.resize(lo + n, [0.0; 4]);
         let mut end = lo;
         for &u in &near[..n] {
-            let (a, b) = segs[u as usize];
+            let (a, b) = segs.get(u);
             let bx = box32(a, b);
             self.ids[end] = u;
             self.boxes[end] = bx;
@@ -548,7 +573,7 @@ impl SegmentGrid {
 
     /// The leaf containing the point `(x, y)` (to within the padding): its list and square
     /// `[x0, y0, width]`. Nodes on the way are listed when first needed.
-    fn leaf(&mut self, segs: &[(IPoint, IPoint)], x: i64, y: i64) -> ((usize, usize), [i64; 3]) {
+    fn leaf(&mut self, segs: Segments, x: i64, y: i64) -> ((usize, usize), [i64; 3]) {
         // the walk asks for the same leaf several times in a row
         let n = self.nodes.get(self.last as usize).copied();
         if let Some(n) = n.filter(|n| {
@@ -607,7 +632,7 @@ impl SegmentGrid {
     /// tests over the segments that need one. A child's list is then taken in the parent's
     /// order, all without data-dependent branches; children the walk never enters are never
     /// listed.
-    fn child(&mut self, segs: &[(IPoint, IPoint)], id: usize, q: usize) {
+    fn child(&mut self, segs: Segments, id: usize, q: usize) {
         let n = self.nodes[id];
         let h = n.shift - 1;
         let w = 1i64 << h;
@@ -641,7 +666,7 @@ impl SegmentGrid {
             let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
             for &k in &crossing[..many] {
                 let j = lo + k as usize;
-                let (a, e) = segs[self.ids[j] as usize];
+                let (a, e) = segs.get(self.ids[j]);
                 let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
                 let long = dx.abs().max(dy.abs()) > w as f64;
                 let (ax, ay) = (a[0] as f64, a[1] as f64);
@@ -815,7 +840,7 @@ struct Exit {
 }
 
 struct Walker<'a> {
-    segs: &'a [(IPoint, IPoint)],
+    segs: Segments<'a>,
     grid: SegmentGrid,
     /// per segment, the last carrier scan that tested it
     stamp: Vec<u32>,
@@ -839,7 +864,7 @@ struct Step {
 
 impl<'a> Walker<'a> {
     fn oriented(&self, seg: u32, forward: bool) -> (IPoint, IPoint) {
-        let (c, e) = self.segs[seg as usize];
+        let (c, e) = self.segs.get(seg);
         if forward {
             (c, e)
         } else {
@@ -864,7 +889,7 @@ impl<'a> Walker<'a> {
         let n = self.grid.met(range, &q, &mut met);
         for &i in &met[..n] {
             let u = self.grid.ids[i as usize];
-            let (c, e) = self.segs[u as usize];
+            let (c, e) = self.segs.get(u);
             if !v.on_segment(c, e, approx) {
                 continue;
             }
@@ -959,13 +984,13 @@ impl<'a> Walker<'a> {
             let mut m = 0;
             for j in 0..k {
                 let u = met[j];
-                let (c, e) = self.segs[u as usize];
+                let (c, e) = self.segs.get(u);
                 let (oc, oe) = (orient(a, b, c), orient(a, b, e));
                 met[m] = u;
                 m += !(((oc > 0) & (oe > 0)) | ((oc < 0) & (oe < 0))) as usize;
             }
             for &u in &met[..m] {
-                let (c, e) = self.segs[u as usize];
+                let (c, e) = self.segs.get(u);
                 let oc = orient(a, b, c);
                 let oe = orient(a, b, e);
                 if oc == 0 && oe == 0 {
@@ -1083,7 +1108,7 @@ impl<'a> Walker<'a> {
                         let other = exits
                             .iter()
                             .find(|e| {
-                                let (p, q) = self.segs[e.seg as usize];
+                                let (p, q) = self.segs.get(e.seg);
                                 orient(c.a, c.b, p) != 0 || orient(c.a, c.b, q) != 0
                             })
                             .map(|e| e.seg)?;
@@ -1168,7 +1193,7 @@ impl<'a> Walker<'a> {
 /// not an end point of a segment, or a walk does not close (which exact predicates rule out;
 /// it guards against a logic error, not against input).
 pub(crate) fn walk_outer_cycles(
-    segments: &[(IPoint, IPoint)],
+    segments: Segments,
     layout: Layout,
     starts: &[IPoint],
 ) -> Option<Vec<Cycle>> {
@@ -1321,9 +1346,16 @@ mod tests {
 
     fn same_outer_boundary(segs: &[(IPoint, IPoint)], what: &str) {
         let full = top_level(&outer_cycles(segs).unwrap());
+        // each segment's end points apart in the list of points
+        let points: Vec<IPoint> = segs.iter().flat_map(|&(a, b)| [a, b]).collect();
+        let ends: Vec<[u32; 2]> = (0..segs.len() as u32).map(|i| [2 * i, 2 * i + 1]).collect();
+        let indexed = Segments {
+            points: &points,
+            ends: &ends,
+        };
         let walked = top_level(
-            &Layout::of(segs)
-                .and_then(|l| walk_outer_cycles(segs, l, &component_starts(segs)))
+            &Layout::of(indexed)
+                .and_then(|l| walk_outer_cycles(indexed, l, &component_starts(segs)))
                 .unwrap_or_else(|| panic!("{what}: the walk failed")),
         );
         assert_eq!(full.len(), walked.len(), "{what}: number of outer cycles");
