@@ -13,6 +13,12 @@
 //! each coarse cell that is listed only where a walk goes, so a walk costs the segments near
 //! its path, whatever the number of crossings elsewhere.
 //!
+//! On a rough mesh those segments are many (a third of a jagged rock's edges are candidates,
+//! long and dense along the outline), and which of them a box or line test keeps is as good
+//! as random: the listings and scans are written without data-dependent branches (a test's
+//! outcome advances a write position), and the segments are read as pairs of vertices of a
+//! shared list, where copies of their coordinates would take four times the memory.
+//!
 //! Every decision is exact, as in the full arrangement: vertices are rational points
 //! `(X/D, Y/D)` with `i128` parts, parameters along a segment are fractions, and each sign is
 //! that of an integer expression (products compared in 256 bits); floating point only
@@ -137,11 +143,11 @@ impl Lattice {
 /// Segments listed per cell, in levels. Coarse cells hold each segment no longer than a
 /// cell once, in the cell of its lower left corner (so it lies in that cell and the next
 /// ones up and right), and each longer segment in every cell it meets: cheap to build for
-/// all segments. Below each coarse cell, a quadtree lists the segments within [`PAD`] of each
-/// node; a node is listed, from its parent's list, only when a walk first comes into it, and
-/// split until it holds at most [`LEAF`] segments. On a rough mesh the segments are long and
-/// many, dense along the outer boundary, and a walk materialises only the thin strip of
-/// nodes it passes through.
+/// all segments, each placed as it is made ([`Layout`]). Below each coarse cell, a quadtree
+/// lists the segments within [`PAD`] of each node; a node is listed, from its parent's list,
+/// only when a walk first comes into it, and split until it holds at most [`LEAF`]
+/// segments. On a rough mesh the segments are long and many, dense along the outer
+/// boundary, and a walk materialises only the thin strip of nodes it passes through.
 struct SegmentGrid {
     coarse: Lattice,
     /// short segments by the coarse cell of their lower left corner (compressed rows), and
