@@ -794,6 +794,19 @@ fn cmp_turn(back: IPoint, a: IPoint, b: IPoint) -> Ordering {
     half(a).cmp(&half(b)).then_with(|| 0.cmp(&cross(a, b)))
 }
 
+/// `v` as `f64` to within two roundings (relative error below 2^-51), from its two 64-bit
+/// halves: a filter's value, where `v as f64` calls a slow software conversion.
+#[inline(always)]
+fn approx_f64(v: i128) -> f64 {
+    let m = v.unsigned_abs();
+    let f = (m >> 64) as u64 as f64 * 18_446_744_073_709_551_616.0 + m as u64 as f64;
+    if v < 0 {
+        -f
+    } else {
+        f
+    }
+}
+
 /// An exact parameter `n/d` along an oriented segment, `d > 0`.
 #[derive(Debug, Clone, Copy)]
 struct Param {
@@ -808,7 +821,7 @@ impl Param {
         Self {
             n,
             d,
-            f: n as f64 / d as f64,
+            f: approx_f64(n) / approx_f64(d),
         }
     }
 
