@@ -167,10 +167,10 @@ struct SegmentGrid {
     /// ([`box32`]; scans reject by box from contiguous memory)
     ids: Vec<u32>,
     boxes: Vec<[f32; 4]>,
-    /// the four children's lists while a node is split
     /// per list entry of a node that has been split, the quadrants its segment may meet
     /// (bit q)
     quad: Vec<u8>,
+    /// positions in a list, reused: the segments a root or a split tests further
     crossing: Vec<u32>,
 }
 
@@ -434,7 +434,8 @@ impl Layout {
 }
 
 impl SegmentGrid {
-    /// `None` if no segment has a length.
+    /// The grid of `segs` from their `layout`; `None` if there is no segment or the layout
+    /// is not theirs.
     fn new(segs: Segments, layout: Layout) -> Option<Self> {
         let Layout {
             coarse,
@@ -1206,11 +1207,12 @@ impl<'a> Walker<'a> {
 /// removed) are left out. End point `k` of segment `i` is [`Origin::End`]`(i, k == 1)`,
 /// crossings are [`Origin::Cross`], as in [`super::exact::outer_cycles`].
 ///
-/// `layout` holds the place of each of `segments` ([`Layout::add`]).
+/// `layout` holds the place of each of `segments` ([`Layout::add`]; its box, inside
+/// [`super::exact::COORD_LIMIT`], holds them all).
 ///
-/// Returns `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`], a start is
-/// not an end point of a segment, or a walk does not close (which exact predicates rule out;
-/// it guards against a logic error, not against input).
+/// Returns `None` if `layout` is not that of `segments`, a start is not an end point of a
+/// segment, or a walk does not close (which exact predicates rule out; it guards against a
+/// logic error, not against input).
 pub(crate) fn walk_outer_cycles(
     segments: Segments,
     layout: Layout,
