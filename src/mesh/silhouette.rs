@@ -28,7 +28,7 @@ use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
 use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
-use crate::geometry::outer_boundary::walk::walk_outer_cycles;
+use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout, Segments};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::Vec2;
 use crate::geometry::Vec3;
@@ -350,13 +350,17 @@ fn silhouette_walked_from(
             -s
         }
     };
-    let mut edge_of: Vec<u32> = Vec::new();
-    for &[e, f1, f2] in &topo.pairs {
-        let (a, b) = (side(f1), side(f2));
-        // both sides covered (a = -b != 0), or neither triangle counts
-        if a != -b {
-            edge_of.push(e);
+    let mut edge_of: Vec<u32> = Vec::with_capacity(topo.pairs.len() / 2 + topo.others.len());
+    // both sides covered (a = -b != 0), or neither triangle counts: a + b = 0. A third of
+    // the edges of a rough mesh are candidates, at random: without branches, in blocks
+    let mut block = [0u32; 64];
+    for pairs in topo.pairs.chunks(64) {
+        let mut n = 0;
+        for &[e, f1, f2] in pairs {
+            block[n] = e;
+            n += (side(f1) + side(f2) != 0) as usize;
         }
+        edge_of.extend_from_slice(&block[..n]);
     }
     for &e in &topo.others {
         let (mut left, mut right) = (false, false);
@@ -373,19 +377,30 @@ fn silhouette_walked_from(
             edge_of.push(e);
         }
     }
-    let segs: Vec<([i64; 2], [i64; 2])> = edge_of
-        .iter()
-        .map(|&e| {
-            let [a, b] = topo.ends[e as usize];
-            (grid[a as usize], grid[b as usize])
-        })
-        .collect();
-    let cycles = if segs.len() < walk_min {
+    let cycles = if edge_of.len() < walk_min {
+        let segs: Vec<([i64; 2], [i64; 2])> = edge_of
+            .iter()
+            .map(|&e| {
+                let [a, b] = topo.ends[e as usize];
+                (grid[a as usize], grid[b as usize])
+            })
+            .collect();
         outer_cycles(&segs)
     } else {
-        walk_outer_cycles(&segs, &walk_starts(mesh, &sign, &edge_of, &segs))
-    }
-    .ok_or_else(|| {
+        let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
+        // the grid is monotonic: the box of all vertices on it
+        let bounds = (
+            [g(lo[0], origin[0]), g(lo[1], origin[1])],
+            [g(hi[0], origin[0]), g(hi[1], origin[1])],
+        );
+        let (ends, starts, layout) = walk_segments(mesh, &sign, &edge_of, &grid, bounds);
+        let segs = Segments {
+            points: &grid,
+            ends: &ends,
+        };
+        layout.and_then(|l| walk_outer_cycles(segs, l, &starts))
+    };
+    let cycles = cycles.ok_or_else(|| {
         Error::numerical(
             "silhouette",
             "the walk around the outer boundary did not close",
@@ -437,19 +452,21 @@ fn silhouette_walked_from(
     let (outline, offsets, edge_sources) =
         remove_spikes(&polys[best], &cycle.offsets, &cycle.sources);
     let mut rim: Vec<[Vec3; 2]> = Vec::new();
-    let mut rim_id: std::collections::HashMap<u32, u32> = std::collections::HashMap::new();
+    // per candidate, its number among the rim edges (in the order first met), or u32::MAX
+    let mut rim_id: Vec<u32> = vec![u32::MAX; edge_of.len()];
     let mut sources: Vec<u32> = Vec::with_capacity(edge_sources.len());
     for &s in &edge_sources {
-        let id = *rim_id.entry(s).or_insert_with(|| {
+        let id = &mut rim_id[s as usize];
+        if *id == u32::MAX {
             let [a, b] = topo.ends[edge_of[s as usize] as usize];
             let p3 = |v: u32| {
                 let p = verts[v as usize];
                 r * Vec3::new(p[0], p[1], p[2])
             };
             rim.push([p3(a), p3(b)]);
-            (rim.len() - 1) as u32
-        });
-        sources.push(id);
+            *id = (rim.len() - 1) as u32;
+        }
+        sources.push(*id);
     }
     Ok(Silhouette {
         outline,
@@ -459,7 +476,7 @@ fn silhouette_walked_from(
         pieces: kept.len(),
         area: areas[best],
         rotation: *rotation,
-        candidates: segs.len(),
+        candidates: edge_of.len(),
     })
 }
 
@@ -468,16 +485,21 @@ fn silhouette_walked_from(
 /// two agree, and below this size the full arrangement is as fast.
 pub(crate) const WALK_MIN_SEGMENTS: usize = 256;
 
-/// Where the walks start: the lowest-then-leftmost candidate end point of each set of
-/// triangles (of non-zero projected area) joined by shared corners. Each such set projects to
-/// a connected part of the union, so the lowest point of every piece of the projection is one
-/// of these points.
-fn walk_starts(
+/// The candidate segments as pairs of vertices (of `grid`), with, gathered in the same pass,
+/// where the walks start and the segments' [`Layout`] for the walk's grid (laid out from
+/// `bounds`, a box holding every vertex on the grid, and the lengths of a sample of the
+/// candidates; `None` if it cannot be). The starts are the lowest-then-leftmost candidate end
+/// point of each set of triangles (of non-zero projected area) joined by shared corners. Each
+/// such set projects to a connected part of the union, so the lowest point of every piece of
+/// the projection is one of these points.
+#[allow(clippy::type_complexity)]
+fn walk_segments(
     mesh: &Mesh,
     sign: &[i8],
     edge_of: &[u32],
-    segs: &[([i64; 2], [i64; 2])],
-) -> Vec<[i64; 2]> {
+    grid: &[[i64; 2]],
+    bounds: ([i64; 2], [i64; 2]),
+) -> (Vec<[u32; 2]>, Vec<[i64; 2]>, Option<Layout>) {
     let per_view;
     let (comp, n) = if sign.contains(&0) {
         // triangles seen edge-on cover nothing and may be all that joins two parts
@@ -487,24 +509,41 @@ fn walk_starts(
         mesh.vertex_components()
     };
     let topo = mesh.topology();
+    let seg = |e: u32| {
+        let [v, w] = topo.ends[e as usize];
+        (grid[v as usize], grid[w as usize])
+    };
+    // a few thousand candidates tell the lengths well enough
+    let every = (edge_of.len() / LENGTH_SAMPLE).max(1);
+    let sample = edge_of.iter().step_by(every).map(|&e| seg(e));
+    let mut layout = Layout::new(bounds.0, bounds.1, edge_of.len(), sample);
     let mut low: Vec<Option<[i64; 2]>> = vec![None; n as usize];
-    for (k, &(a, b)) in segs.iter().enumerate() {
-        if a == b {
-            continue;
-        }
-        let v = topo.ends[edge_of[k] as usize][0];
-        let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) else {
-            continue;
-        };
-        for p in [a, b] {
-            match slot {
-                Some(q) if (q[1], q[0]) <= (p[1], p[0]) => {}
-                _ => *slot = Some(p),
+    let ends = edge_of
+        .iter()
+        .map(|&e| {
+            let [v, w] = topo.ends[e as usize];
+            let (a, b) = (grid[v as usize], grid[w as usize]);
+            if let Some(l) = layout.as_mut() {
+                l.add(a, b);
             }
-        }
-    }
-    low.into_iter().flatten().collect()
+            if a != b {
+                if let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) {
+                    for p in [a, b] {
+                        match slot {
+                            Some(q) if (q[1], q[0]) <= (p[1], p[0]) => {}
+                            _ => *slot = Some(p),
+                        }
+                    }
+                }
+            }
+            [v, w]
+        })
+        .collect();
+    (ends, low.into_iter().flatten().collect(), layout)
 }
+
+/// About how many candidates [`walk_segments`] measures to lay out the walk's grid.
+const LENGTH_SAMPLE: usize = 4096;
 
 /// Sine of the turn below which a reversal of direction at a vertex is a spike of zero width.
 const SPIKE_SINE: f64 = 1e-9;
@@ -524,13 +563,11 @@ fn remove_spikes(
     sources: &[u32],
 ) -> (Vec<Vec2>, Vec<u32>, Vec<u32>) {
     let n = poly.len();
-    let seg = |k: usize| -> Vec<u32> {
+    // the mesh edges of the segment leaving vertex `k`: a range of `sources`
+    let seg = |k: usize| -> (u32, u32) {
         match (offsets.get(k), offsets.get(k + 1)) {
-            (Some(&a), Some(&b)) => sources
-                .get(a as usize..b as usize)
-                .map(<[u32]>::to_vec)
-                .unwrap_or_default(),
-            _ => Vec::new(),
+            (Some(&a), Some(&b)) if a <= b && b as usize <= sources.len() => (a, b),
+            _ => (0, 0),
         }
     };
     let spike = |a: Vec2, b: Vec2, c: Vec2| -> bool {
@@ -539,24 +576,39 @@ fn remove_spikes(
         let dot = e1.dot(&e2);
         dot < 0.0 && cross.abs() <= SPIKE_SINE * e1.norm() * e2.norm()
     };
-    // stack entries: a vertex and the mesh edges of the segment leaving it
-    let mut st: Vec<(Vec2, Vec<u32>)> = Vec::with_capacity(n);
+    // stack entries: a vertex and the mesh edges of the segment leaving it, a range of
+    // `sources` and those of the segments merged into it (rare: no allocation otherwise)
+    struct Entry {
+        v: Vec2,
+        range: (u32, u32),
+        merged: Vec<u32>,
+    }
+    let merge = |into: &mut Entry, from: Entry| {
+        into.merged
+            .extend_from_slice(&sources[from.range.0 as usize..from.range.1 as usize]);
+        into.merged.extend(from.merged);
+    };
+    let mut st: Vec<Entry> = Vec::with_capacity(n);
     for (k, &v) in poly.iter().enumerate() {
-        let s = seg(k);
+        let e = Entry {
+            v,
+            range: seg(k),
+            merged: Vec::new(),
+        };
         if let Some(last) = st.last_mut() {
-            if last.0 == v {
-                last.1.extend(s);
+            if last.v == v {
+                merge(last, e);
                 continue;
             }
         }
-        while st.len() >= 2 && spike(st[st.len() - 2].0, st[st.len() - 1].0, v) {
-            if let Some((_, t)) = st.pop() {
+        while st.len() >= 2 && spike(st[st.len() - 2].v, st[st.len() - 1].v, v) {
+            if let Some(t) = st.pop() {
                 if let Some(last) = st.last_mut() {
-                    last.1.extend(t);
+                    merge(last, t);
                 }
             }
         }
-        st.push((v, s));
+        st.push(e);
     }
     // the wrap-around: last → first
     loop {
@@ -564,16 +616,16 @@ fn remove_spikes(
         if m < 4 {
             break;
         }
-        if st[m - 1].0 == st[0].0 || spike(st[m - 2].0, st[m - 1].0, st[0].0) {
-            if let Some((_, t)) = st.pop() {
+        if st[m - 1].v == st[0].v || spike(st[m - 2].v, st[m - 1].v, st[0].v) {
+            if let Some(t) = st.pop() {
                 if let Some(last) = st.last_mut() {
-                    last.1.extend(t);
+                    merge(last, t);
                 }
             }
-        } else if spike(st[m - 1].0, st[0].0, st[1].0) {
-            let (_, t) = st.remove(0);
+        } else if spike(st[m - 1].v, st[0].v, st[1].v) {
+            let t = st.remove(0);
             if let Some(last) = st.last_mut() {
-                last.1.extend(t);
+                merge(last, t);
             }
         } else {
             break;
@@ -584,15 +636,26 @@ fn remove_spikes(
         return (poly.to_vec(), offsets.to_vec(), sources.to_vec());
     }
     let mut out_offsets = Vec::with_capacity(st.len() + 1);
-    let mut out_sources = Vec::new();
+    let mut out_sources = Vec::with_capacity(sources.len());
     let mut outline = Vec::with_capacity(st.len());
     out_offsets.push(0u32);
-    for (v, mut s) in st {
+    for e in st {
+        let first = out_sources.len();
+        out_sources.extend_from_slice(&sources[e.range.0 as usize..e.range.1 as usize]);
+        out_sources.extend_from_slice(&e.merged);
+        let s = &mut out_sources[first..];
         s.sort_unstable();
-        s.dedup();
-        out_sources.extend(s);
+        // in place, as `Vec::dedup` on the tail
+        let mut kept = 0;
+        for i in 0..s.len() {
+            if kept == 0 || s[i] != s[kept - 1] {
+                s[kept] = s[i];
+                kept += 1;
+            }
+        }
+        out_sources.truncate(first + kept);
         out_offsets.push(out_sources.len() as u32);
-        outline.push(v);
+        outline.push(e.v);
     }
     (outline, out_offsets, out_sources)
 }

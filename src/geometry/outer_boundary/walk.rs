@@ -13,6 +13,12 @@
 //! each coarse cell that is listed only where a walk goes, so a walk costs the segments near
 //! its path, whatever the number of crossings elsewhere.
 //!
+//! On a rough mesh those segments are many (a third of a jagged rock's edges are candidates,
+//! long and dense along the outline), and which of them a box or line test keeps is as good
+//! as random: the listings and scans are written without data-dependent branches (a test's
+//! outcome advances a write position), and the segments are read as pairs of vertices of a
+//! shared list, where copies of their coordinates would take four times the memory.
+//!
 //! Every decision is exact, as in the full arrangement: vertices are rational points
 //! `(X/D, Y/D)` with `i128` parts, parameters along a segment are fractions, and each sign is
 //! that of an integer expression (products compared in 256 bits); floating point only
@@ -27,7 +33,6 @@
 use super::exact::{cmp_frac, cmp_products, orient, param_on, Cycle, IPoint, Origin};
 use crate::geometry::Vec2;
 use std::cmp::Ordering;
-use std::collections::HashSet;
 
 /// Padding (grid units) of every segment in the cell grids: above the error of a vertex's
 /// floating-point position (|x| ≤ 2^40, so below 2^-10) plus truncation to an integer, so the
@@ -45,6 +50,11 @@ const SHORT_SHARE: f64 = 0.7;
 /// A node of the lazy quadtree below a coarse cell with at most this many segments is a
 /// leaf.
 const LEAF: u32 = 32;
+
+/// Margin (grid units) around a coarse cell within which a short segment from a
+/// neighbouring cell is considered for its quadtree root: above the padding and the
+/// rounding of [`Lattice::cover`], so that every long segment listed in a cell is within it.
+const ROOT_MARGIN: i64 = 3 * PAD;
 
 /// Depth limit of the quadtree below a coarse cell.
 const MAX_DEPTH: u32 = 4;
@@ -133,26 +143,35 @@ impl Lattice {
 /// Segments listed per cell, in levels. Coarse cells hold each segment no longer than a
 /// cell once, in the cell of its lower left corner (so it lies in that cell and the next
 /// ones up and right), and each longer segment in every cell it meets: cheap to build for
-/// all segments. Below each coarse cell, a quadtree lists the segments within [`PAD`] of each
-/// node; a node is listed, from its parent's list, only when a walk first comes into it, and
-/// split until it holds at most [`LEAF`] segments. On a rough mesh the segments are long and
-/// many, dense along the outer boundary, and a walk materialises only the thin strip of
-/// nodes it passes through.
+/// all segments, each placed as it is made ([`Layout`]). Below each coarse cell, a quadtree
+/// lists the segments within [`PAD`] of each node; a node is listed, from its parent's list,
+/// only when a walk first comes into it, and split until it holds at most [`LEAF`]
+/// segments. On a rough mesh the segments are long and many, dense along the outer
+/// boundary, and a walk materialises only the thin strip of nodes it passes through.
 struct SegmentGrid {
     coarse: Lattice,
-    /// short segments by the coarse cell of their lower left corner (compressed rows)
+    /// short segments by the coarse cell of their lower left corner (compressed rows), and
+    /// whether each reaches into the next cell right (bit 0) and up (bit 1)
     start: Vec<u32>,
     items: Vec<u32>,
+    reach: Vec<u8>,
     /// long segments in every coarse cell they meet (compressed rows)
     long_start: Vec<u32>,
     long_items: Vec<u32>,
     /// per coarse cell, its quadtree root in `nodes`, or `u32::MAX`
     root: Vec<u32>,
     nodes: Vec<Node>,
-    /// the nodes' lists: segment numbers, and their padded boxes `[x_lo, x_hi, y_lo, y_hi]`
-    /// widened to `f32` (scans reject by box from contiguous memory)
+    /// the leaf found last (`u32::MAX`: none yet)
+    last: u32,
+    /// the nodes' lists: segment numbers, and their padded boxes widened to `f32`
+    /// ([`box32`]; scans reject by box from contiguous memory)
     ids: Vec<u32>,
     boxes: Vec<[f32; 4]>,
+    /// per list entry of a node that has been split, the quadrants its segment may meet
+    /// (bit q)
+    quad: Vec<u8>,
+    /// positions in a list, reused: the segments a root or a split tests further
+    crossing: Vec<u32>,
 }
 
 /// A quadtree node: the square `[x0, x0 + 2^shift) × [y0, y0 + 2^shift)`, its list
@@ -166,49 +185,47 @@ struct Node {
     lo: u32,
     hi: u32,
     split: bool,
+    /// whether `quad` holds the quadrants of this node's segments
+    classified: bool,
     child: [u32; 4],
 }
 
-/// Whether segment `seg()` (its padded box `bx`) may come within [`PAD`] of the square
-/// `[x0, x0 + w) × [y0, y0 + w)`: the padded boxes overlap and, for a segment longer than
-/// the square, the square's padded corners are not all clearly on one side of its line.
-#[inline]
-fn meets_square(
-    seg: impl Fn() -> (IPoint, IPoint),
-    bx: &[f32; 4],
-    x0: i64,
-    y0: i64,
-    w: i64,
-) -> bool {
-    let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
-    let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
-    if (bx[1] < qx0) | (bx[0] > qx1) | (bx[3] < qy0) | (bx[2] > qy1) {
-        return false;
-    }
-    // the segment is read only past the box test
-    let (a, b) = seg();
-    let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
-    if dx.abs().max(dy.abs()) <= w as f64 {
-        return true;
-    }
-    // signed areas of the padded corners against the line, beyond the padding (a distance
-    // of PAD is an area of PAD · length) and a bound on their rounding
+/// Whether the line of a segment with direction `(dx, dy)` may come within [`PAD`] of a
+/// square of half width `r` (its padding included) whose centre is `(ux, uy)` from the
+/// segment's first end point: whether the square's corners are not all on one side of the
+/// line by more than the padding. The signed area `d × u` of the centre is compared with
+/// that of the farthest corner, `r (|dx| + |dy|)`, plus the padding (a distance of PAD is an
+/// area of PAD · length) counted twice and a bound on the rounding. Without branches.
+#[inline(always)]
+fn line_near_square(dx: f64, dy: f64, ux: f64, uy: f64, r: f64) -> bool {
     let len = dx.abs() + dy.abs();
-    let (ax, ay) = (a[0] as f64, a[1] as f64);
-    let (cx0, cx1) = ((x0 - PAD) as f64 - ax, (x0 + w + PAD) as f64 - ax);
-    let (cy0, cy1) = ((y0 - PAD) as f64 - ay, (y0 + w + PAD) as f64 - ay);
-    let reach = cx0.abs().max(cx1.abs()) + cy0.abs().max(cy1.abs());
-    let tol = len * (2.0 * PAD as f64) + 1e-12 * len * reach;
-    let s = [
-        dx * cy0 - dy * cx0,
-        dx * cy0 - dy * cx1,
-        dx * cy1 - dy * cx0,
-        dx * cy1 - dy * cx1,
-    ];
-    !(s.iter().all(|&v| v > tol) || s.iter().all(|&v| v < -tol))
+    let reach = ux.abs() + uy.abs() + 2.0 * r;
+    let tol = len * (r + 2.0 * PAD as f64) + 1e-12 * len * reach;
+    (dx * uy - dy * ux).abs() <= tol
 }
 
-/// The padded box of segment `a b`, rounded outward to `f32`.
+/// Whether segment `a b` (its padded box `bx`) may come within [`PAD`] of the square
+/// `[x0, x0 + w) × [y0, y0 + w)`: the padded boxes overlap and, for a segment longer than
+/// the square, its line passes near the square ([`line_near_square`]). Without branches:
+/// along a list the answer is as good as random.
+#[inline]
+fn meets_square(a: IPoint, b: IPoint, bx: &[f32; 4], x0: i64, y0: i64, w: i64) -> bool {
+    let (qx0, qx1) = ((x0 - PAD) as f32, (x0 + w + PAD) as f32);
+    let (qy0, qy1) = ((y0 - PAD) as f32, (y0 + w + PAD) as f32);
+    let boxed = !((-bx[2] < qx0) | (bx[0] > qx1) | (-bx[3] < qy0) | (bx[1] > qy1));
+    let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
+    let short = dx.abs().max(dy.abs()) <= w as f64;
+    let half = w as f64 * 0.5;
+    let (ux, uy) = (
+        (x0 as f64 + half) - a[0] as f64,
+        (y0 as f64 + half) - a[1] as f64,
+    );
+    boxed & (short | line_near_square(dx, dy, ux, uy, half + PAD as f64))
+}
+
+/// The padded box of segment `a b`, rounded outward to `f32`, as `[x_lo, y_lo, -x_hi,
+/// -y_hi]` (so that one comparison of four lanes tells whether it misses a query box, see
+/// [`box_misses`]).
 #[inline]
 fn box32(a: IPoint, b: IPoint) -> [f32; 4] {
     // |x| <= 2^41: the f32 rounding error is below 2^18 <= |x| 2^-23; widen by twice that
@@ -222,25 +239,25 @@ fn box32(a: IPoint, b: IPoint) -> [f32; 4] {
     };
     [
         lo(a[0].min(b[0])),
-        hi(a[0].max(b[0])),
         lo(a[1].min(b[1])),
-        hi(a[1].max(b[1])),
+        -hi(a[0].max(b[0])),
+        -hi(a[1].max(b[1])),
     ]
 }
 
-/// Whether a box from [`box32`] misses the query box `[lo, hi]` (no branches: the scans
-/// run it on every listed segment).
+/// Whether a box from [`box32`] misses a query box from [`query32`]: some lane of the one
+/// is above that of the other (no branches: the scans run it on every listed segment).
 #[inline(always)]
-fn box_misses(b: &[f32; 4], lo: [f32; 2], hi: [f32; 2]) -> bool {
-    (b[1] < lo[0]) | (b[0] > hi[0]) | (b[3] < lo[1]) | (b[2] > hi[1])
+fn box_misses(b: &[f32; 4], q: &[f32; 4]) -> bool {
+    (b[0] > q[0]) | (b[1] > q[1]) | (b[2] > q[2]) | (b[3] > q[3])
 }
 
-/// A query box rounded outward to `f32`.
+/// The query box `[lo, hi]` rounded outward to `f32`, as `[x_hi, y_hi, -x_lo, -y_lo]`.
 #[inline]
-fn query32(lo: Vec2, hi: Vec2) -> ([f32; 2], [f32; 2]) {
+fn query32(lo: Vec2, hi: Vec2) -> [f32; 4] {
     let down = |x: f64| (x - x.abs() * 2.5e-7 - 1.0) as f32;
     let up = |x: f64| (x + x.abs() * 2.5e-7 + 1.0) as f32;
-    ([down(lo.x), down(lo.y)], [up(hi.x), up(hi.y)])
+    [up(hi.x), up(hi.y), -down(lo.x), -down(lo.y)]
 }
 
 /// Compressed rows from `(row, item)` pairs given by `each`, twice (count, then fill).
@@ -262,30 +279,75 @@ fn compressed(
     (start, items)
 }
 
-impl SegmentGrid {
-    /// `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`] or no segment
-    /// has a length.
-    fn new(segs: &[(IPoint, IPoint)]) -> Option<Self> {
-        let (mut lo, mut hi) = ([i64::MAX; 2], [i64::MIN; 2]);
+/// Segments as pairs of points of a shared list (a mesh's vertices on the grid): 8 bytes a
+/// segment where their coordinates would take 32, and the walk reads them at random.
+#[derive(Clone, Copy)]
+pub(crate) struct Segments<'a> {
+    pub(crate) points: &'a [IPoint],
+    pub(crate) ends: &'a [[u32; 2]],
+}
+
+impl Segments<'_> {
+    #[inline(always)]
+    fn get(&self, u: u32) -> (IPoint, IPoint) {
+        let [a, b] = self.ends[u as usize];
+        (self.points[a as usize], self.points[b as usize])
+    }
+
+    fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+}
+
+/// The walk's coarse grid laid out, and each segment's place in it ([`Layout::add`]),
+/// gathered segment after segment where the segments are made: no pass over them of its own.
+pub(crate) struct Layout {
+    coarse: Lattice,
+    /// per row, four interleaved counts: segments of one cell tend to come together, and a
+    /// single count would wait on its last increment
+    counts: Vec<[u32; 4]>,
+    /// per segment, the coarse cell of a short segment's lower left corner, or row `n` (not
+    /// listed there) for the long ones, which go apart, and zero-length ones, which no walk
+    /// meets; and whether the segment reaches into the next cells right (bit 30) and up
+    /// (bit 31) within the margin of the roots' test
+    key: Vec<u32>,
+    long: Vec<u32>,
+    block: [u32; 64],
+    in_block: usize,
+}
+
+impl Layout {
+    /// Coarse cells for `count` segments inside `[lo, hi]`, of which `sample` is a sample
+    /// (or all): cells of about [`SEGMENTS_PER_CELL`] segments on average over the box, and
+    /// no smaller than the padded extent of [`SHORT_SHARE`] of the sample's segments. `None`
+    /// if a coordinate is beyond [`super::exact::COORD_LIMIT`].
+    pub(crate) fn new(
+        lo: IPoint,
+        hi: IPoint,
+        count: usize,
+        sample: impl Iterator<Item = (IPoint, IPoint)>,
+    ) -> Option<Self> {
+        let lim = super::exact::COORD_LIMIT;
+        if lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim || lo[0] > hi[0] {
+            return None;
+        }
         // segments by the bit length of their padded extent
         let mut by_length = [0usize; 64];
-        for (a, b) in segs {
-            for k in 0..2 {
-                lo[k] = lo[k].min(a[k]).min(b[k]);
-                hi[k] = hi[k].max(a[k]).max(b[k]);
-            }
+        let mut sampled = 0;
+        for (a, b) in sample {
             let e = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()) + 2 * PAD;
             by_length[(64 - e.leading_zeros()) as usize & 63] += 1;
-        }
-        let lim = super::exact::COORD_LIMIT;
-        if segs.is_empty() || lo[0] < -lim || lo[1] < -lim || hi[0] > lim || hi[1] > lim {
-            return None;
+            sampled += 1;
         }
         let ext = [
             (hi[0] - lo[0] + 4 * PAD) as f64,
             (hi[1] - lo[1] + 4 * PAD) as f64,
         ];
-        let cells = (segs.len() as f64 / SEGMENTS_PER_CELL).max(1.0);
+        let cells = (count as f64 / SEGMENTS_PER_CELL).max(1.0);
         let h = (ext[0] * ext[1] / cells)
             .sqrt()
             .max(ext[0].max(ext[1]) / 1024.0)
@@ -293,7 +355,7 @@ impl SegmentGrid {
         // cells of 2^s hold every extent of bit length <= s
         let mut fit = 0;
         let mut s_len = 0;
-        while s_len < 63 && (fit as f64) < SHORT_SHARE * segs.len() as f64 {
+        while s_len < 63 && (fit as f64) < SHORT_SHARE * sampled as f64 {
             fit += by_length[s_len];
             s_len += 1;
         }
@@ -308,53 +370,132 @@ impl SegmentGrid {
             nx: ((hi[0] + 2 * PAD - x0) >> shift) as usize + 1,
             ny: ((hi[1] + 2 * PAD - y0) >> shift) as usize + 1,
         };
-        let n = coarse.nx * coarse.ny;
-        let (nx, cell) = (coarse.nx, 1i64 << shift);
-        // the coarse cell of each short segment's lower left corner; long ones: u32::MAX
-        // (zero-length segments are not listed: no walk meets them)
-        const LONG: u32 = u32::MAX;
-        const NONE: u32 = u32::MAX - 1;
-        let key: Vec<u32> = segs
-            .iter()
-            .map(|(a, b)| {
-                let (xl, yl) = (a[0].min(b[0]) - PAD, a[1].min(b[1]) - PAD);
-                let (xh, yh) = (a[0].max(b[0]) + PAD, a[1].max(b[1]) + PAD);
-                if a == b {
-                    NONE
-                } else if xh - xl < cell && yh - yl < cell {
-                    (coarse.row(yl) * nx + coarse.col(xl)) as u32
-                } else {
-                    LONG
-                }
-            })
-            .collect();
-        let (start, items) = compressed(n, |push| {
-            for (i, &k) in key.iter().enumerate() {
-                if k < NONE {
-                    push(k as usize, i as u32);
-                }
+        Some(Self {
+            counts: vec![[0u32; 4]; coarse.nx * coarse.ny + 1],
+            coarse,
+            key: Vec::with_capacity(count),
+            long: Vec::new(),
+            block: [0; 64],
+            in_block: 0,
+        })
+    }
+
+    /// The layout of `segs`, from their bounding box and lengths.
+    #[cfg(test)]
+    pub(crate) fn of(segs: Segments) -> Option<Self> {
+        let all = (0..segs.len() as u32).map(|u| segs.get(u));
+        let (mut lo, mut hi) = if segs.is_empty() {
+            ([0; 2], [0; 2])
+        } else {
+            ([i64::MAX; 2], [i64::MIN; 2])
+        };
+        for (a, b) in all.clone() {
+            for k in 0..2 {
+                lo[k] = lo[k].min(a[k]).min(b[k]);
+                hi[k] = hi[k].max(a[k]).max(b[k]);
             }
-        });
+        }
+        let mut layout = Self::new(lo, hi, segs.len(), all.clone())?;
+        for (a, b) in all {
+            layout.add(a, b);
+        }
+        Some(layout)
+    }
+
+    /// The next segment's place (inside the box given to [`Layout::new`]); without
+    /// branches: long and short ones are mixed at random.
+    #[inline(always)]
+    pub(crate) fn add(&mut self, a: IPoint, b: IPoint) {
+        let c = &self.coarse;
+        let (shift, n, nx) = (c.shift, c.nx * c.ny, c.nx);
+        let cell = 1i64 << shift;
+        let i = self.key.len();
+        let (xl, yl) = (a[0].min(b[0]), a[1].min(b[1]));
+        let (xh, yh) = (a[0].max(b[0]), a[1].max(b[1]));
+        let fits = (xh - xl + 2 * PAD < cell) & (yh - yl + 2 * PAD < cell);
+        let length = (a[0] != b[0]) | (a[1] != b[1]);
+        // inside the lattice: no clamping
+        let (cx, cy) = ((xl - PAD - c.x0) >> shift, (yl - PAD - c.y0) >> shift);
+        // a select, not a branch
+        let k =
+            n ^ ((cy as usize * nx + cx as usize) ^ n) & ((fits & length) as usize).wrapping_neg();
+        self.counts[k][i & 3] += 1;
+        let right = xh >= c.x0 + ((cx + 1) << shift) - ROOT_MARGIN;
+        let up = yh >= c.y0 + ((cy + 1) << shift) - ROOT_MARGIN;
+        self.key
+            .push(k as u32 | (right as u32) << 30 | (up as u32) << 31);
+        self.block[self.in_block] = i as u32;
+        self.in_block += (!fits & length) as usize;
+        if self.in_block == 64 {
+            self.long.extend_from_slice(&self.block);
+            self.in_block = 0;
+        }
+    }
+}
+
+impl SegmentGrid {
+    /// The grid of `segs` from their `layout`; `None` if there is no segment or the layout
+    /// is not theirs.
+    fn new(segs: Segments, layout: Layout) -> Option<Self> {
+        let Layout {
+            coarse,
+            counts,
+            key,
+            mut long,
+            block,
+            in_block,
+        } = layout;
+        if segs.is_empty() || key.len() != segs.len() {
+            return None;
+        }
+        long.extend_from_slice(&block[..in_block]);
+        let n = coarse.nx * coarse.ny;
+        let nx = coarse.nx;
+        let mut start = vec![0u32; n + 2];
+        for k in 0..=n {
+            start[k + 1] = start[k] + counts[k].iter().sum::<u32>();
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; start[n + 1] as usize];
+        let mut item_reach = vec![0u8; start[n + 1] as usize];
+        for (i, &k) in key.iter().enumerate() {
+            let row = (k & ((1 << 30) - 1)) as usize;
+            let t = fill[row] as usize;
+            items[t] = i as u32;
+            item_reach[t] = (k >> 30) as u8;
+            fill[row] += 1;
+        }
+        // row `n` is last: drop it
+        items.truncate(start[n] as usize);
+        item_reach.truncate(start[n] as usize);
+        start.truncate(n + 1);
         let all = [0, coarse.nx - 1, 0, coarse.ny - 1];
+        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(4 * long.len());
+        for &i in &long {
+            let (a, b) = segs.get(i);
+            coarse.cover(a, b, all, |r, c| pairs.push(((r * nx + c) as u32, i)));
+        }
         let (long_start, long_items) = compressed(n, |push| {
-            for (i, &k) in key.iter().enumerate() {
-                if k == LONG {
-                    let (a, b) = segs[i];
-                    coarse.cover(a, b, all, |r, c| push(r * nx + c, i as u32));
-                }
+            for &(k, i) in &pairs {
+                push(k as usize, i);
             }
         });
         Some(Self {
             coarse,
             start,
             items,
+            reach: item_reach,
             long_start,
             long_items,
             root: vec![u32::MAX; n],
+            last: u32::MAX,
             nodes: Vec::with_capacity(1024),
-            // the lists along a walk hold about as many entries as there are segments
-            ids: Vec::with_capacity(segs.len()),
-            boxes: Vec::with_capacity(segs.len()),
+            // the lists along a walk hold up to a few times as many entries as there are
+            // segments (memory reserved and not used is not touched)
+            ids: Vec::with_capacity(2 * segs.len() + 1024),
+            boxes: Vec::with_capacity(2 * segs.len() + 1024),
+            quad: Vec::with_capacity(2 * segs.len() + 1024),
+            crossing: Vec::new(),
         })
     }
 
@@ -368,6 +509,7 @@ impl SegmentGrid {
             lo: lo as u32,
             hi: hi as u32,
             split: (hi - lo) as u32 > LEAF && depth < MAX_DEPTH && shift > 3,
+            classified: false,
             child: [u32::MAX; 4],
         });
         (self.nodes.len() - 1) as u32
@@ -375,7 +517,7 @@ impl SegmentGrid {
 
     /// The quadtree root of coarse cell `k`, listed from the short segments cornered in it
     /// or in the cells below and to the left, and the long ones listed in it.
-    fn root_of(&mut self, segs: &[(IPoint, IPoint)], k: usize) -> u32 {
+    fn root_of(&mut self, segs: Segments, k: usize) -> u32 {
         if self.root[k] != u32::MAX {
             return self.root[k];
         }
@@ -385,36 +527,52 @@ impl SegmentGrid {
         let x0 = self.coarse.x0 + ((c as i64) << shift);
         let y0 = self.coarse.y0 + ((r as i64) << shift);
         let w = 1i64 << shift;
-        let lo = self.ids.len();
-        let add = |ids: &mut Vec<u32>, boxes: &mut Vec<[f32; 4]>, u: u32| {
-            let (a, b) = segs[u as usize];
-            // most candidates from the neighbouring cells stop short of this one: an integer
-            // test before the box is made
-            let m = 3 * PAD;
-            if a[0].max(b[0]) < x0 - m
-                || a[1].max(b[1]) < y0 - m
-                || a[0].min(b[0]) > x0 + w + m
-                || a[1].min(b[1]) > y0 + w + m
-            {
-                return;
-            }
-            let bx = box32(a, b);
-            if meets_square(|| (a, b), &bx, x0, y0, w) {
-                ids.push(u);
-                boxes.push(bx);
-            }
-        };
+        // most short segments from the neighbouring cells stop short of this one: the bits
+        // of `reach` tell without reading them; the long ones listed in this cell all come
+        // within the margin (`Lattice::cover`). Then the box and line test of the others
+        // (without branches)
+        let mut near = std::mem::take(&mut self.crossing);
+        let mut n = 0;
+        let total = (self.long_start[k + 1] - self.long_start[k]) as usize
+            + (r.saturating_sub(1)..=r)
+                .map(|rr| {
+                    let j = rr * nx;
+                    (self.start[j + c + 1] - self.start[j + c.saturating_sub(1)]) as usize
+                })
+                .sum::<usize>();
+        if near.len() < total {
+            near.resize(total, 0);
+        }
         for rr in r.saturating_sub(1)..=r {
             for cc in c.saturating_sub(1)..=c {
                 let j = rr * nx + cc;
-                for t in self.start[j] as usize..self.start[j + 1] as usize {
-                    add(&mut self.ids, &mut self.boxes, self.items[t]);
+                let need = (cc < c) as u8 | ((rr < r) as u8) << 1;
+                let (t0, t1) = (self.start[j] as usize, self.start[j + 1] as usize);
+                for (&u, &bits) in self.items[t0..t1].iter().zip(&self.reach[t0..t1]) {
+                    near[n] = u;
+                    n += (bits & need == need) as usize;
                 }
             }
         }
-        for t in self.long_start[k] as usize..self.long_start[k + 1] as usize {
-            add(&mut self.ids, &mut self.boxes, self.long_items[t]);
+        for &u in &self.long_items[self.long_start[k] as usize..self.long_start[k + 1] as usize] {
+            near[n] = u;
+            n += 1;
         }
+        let lo = self.ids.len();
+        self.ids.resize(lo + n, 0);
+        self.boxes.resize(lo + n, [0.0; 4]);
+        let mut end = lo;
+        for &u in &near[..n] {
+            let (a, b) = segs.get(u);
+            let bx = box32(a, b);
+            self.ids[end] = u;
+            self.boxes[end] = bx;
+            end += meets_square(a, b, &bx, x0, y0, w) as usize;
+        }
+        self.ids.truncate(end);
+        self.boxes.truncate(end);
+        self.quad.resize(end, 0);
+        self.crossing = near;
         let id = self.push_node((x0, y0, shift, 0), lo);
         self.root[k] = id;
         id
@@ -422,12 +580,24 @@ impl SegmentGrid {
 
     /// The leaf containing the point `(x, y)` (to within the padding): its list and square
     /// `[x0, y0, width]`. Nodes on the way are listed when first needed.
-    fn leaf(&mut self, segs: &[(IPoint, IPoint)], x: i64, y: i64) -> ((usize, usize), [i64; 3]) {
+    fn leaf(&mut self, segs: Segments, x: i64, y: i64) -> ((usize, usize), [i64; 3]) {
+        // the walk asks for the same leaf several times in a row
+        let n = self.nodes.get(self.last as usize).copied();
+        if let Some(n) = n.filter(|n| {
+            let w = 1i64 << n.shift;
+            (x >= n.x0) & (x < n.x0 + w) & (y >= n.y0) & (y < n.y0 + w)
+        }) {
+            return (
+                (n.lo as usize, n.hi as usize),
+                [n.x0, n.y0, 1i64 << n.shift],
+            );
+        }
         let k = self.coarse.row(y) * self.coarse.nx + self.coarse.col(x);
         let mut id = self.root_of(segs, k) as usize;
         loop {
             let n = self.nodes[id];
             if !n.split {
+                self.last = id as u32;
                 return (
                     (n.lo as usize, n.hi as usize),
                     [n.x0, n.y0, 1i64 << n.shift],
@@ -438,20 +608,106 @@ impl SegmentGrid {
             let qy = ((y - n.y0) >> h).clamp(0, 1);
             let q = (qy * 2 + qx) as usize;
             if n.child[q] == u32::MAX {
-                let (x0, y0, w) = (n.x0 + (qx << h), n.y0 + (qy << h), 1i64 << h);
-                let lo = self.ids.len();
-                for j in n.lo as usize..n.hi as usize {
-                    let (u, bx) = (self.ids[j], self.boxes[j]);
-                    if meets_square(|| segs[u as usize], &bx, x0, y0, w) {
-                        self.ids.push(u);
-                        self.boxes.push(bx);
-                    }
-                }
-                let c = self.push_node((x0, y0, h, n.depth + 1), lo);
-                self.nodes[id].child[q] = c;
+                self.child(segs, id, q);
             }
             id = self.nodes[id].child[q] as usize;
         }
+    }
+}
+
+impl SegmentGrid {
+    /// The positions in `i0..i1` of the listed segments whose boxes meet the query box `q`
+    /// ([`query32`]), into `out[..n]`; returns `n`. Without branches: whether a box is met
+    /// is as good as random along a list.
+    #[inline]
+    fn met(&self, (i0, i1): (usize, usize), q: &[f32; 4], out: &mut Vec<u32>) -> usize {
+        if out.len() < i1 - i0 {
+            out.resize(i1 - i0, 0);
+        }
+        let mut n = 0;
+        for (i, b) in (i0..i1).zip(&self.boxes[i0..i1]) {
+            out[n] = i as u32;
+            n += !box_misses(b, q) as usize;
+        }
+        n
+    }
+
+    /// Lists child `q` of node `id` from its list. When a first child is asked for, each
+    /// segment of the list is given the quadrants it may meet (`quad`): those its padded box
+    /// meets and, when that is more than one and it is longer than a quadrant, whose squares
+    /// its line passes near ([`line_near_square`]); box tests over the whole list, then line
+    /// tests over the segments that need one. A child's list is then taken in the parent's
+    /// order, all without data-dependent branches; children the walk never enters are never
+    /// listed.
+    fn child(&mut self, segs: Segments, id: usize, q: usize) {
+        let n = self.nodes[id];
+        let h = n.shift - 1;
+        let w = 1i64 << h;
+        let (xm, ym) = (n.x0 + w, n.y0 + w);
+        let (lo, hi) = (n.lo as usize, n.hi as usize);
+        if !n.classified {
+            let (left, right) = ((xm + PAD) as f32, (xm - PAD) as f32);
+            let (below, above) = ((ym + PAD) as f32, (ym - PAD) as f32);
+            let mut crossing = std::mem::take(&mut self.crossing);
+            if crossing.len() < hi - lo {
+                crossing.resize(hi - lo, 0);
+            }
+            let mut many = 0;
+            for (k, (bx, m)) in self.boxes[lo..hi]
+                .iter()
+                .zip(&mut self.quad[lo..hi])
+                .enumerate()
+            {
+                let (l, rt) = (bx[0] <= left, -bx[2] >= right);
+                let (b, t) = (bx[1] <= below, -bx[3] >= above);
+                *m = (b & l) as u8
+                    | ((b & rt) as u8) << 1
+                    | ((t & l) as u8) << 2
+                    | ((t & rt) as u8) << 3;
+                crossing[many] = k as u32;
+                many += ((l & rt) | (b & t)) as usize;
+            }
+            // the quadrants' centres and the padded half width
+            let r = (w / 2 + PAD) as f64;
+            let cx = [(n.x0 + w / 2) as f64, (xm + w / 2) as f64];
+            let cy = [(n.y0 + w / 2) as f64, (ym + w / 2) as f64];
+            for &k in &crossing[..many] {
+                let j = lo + k as usize;
+                let (a, e) = segs.get(self.ids[j]);
+                let (dx, dy) = ((e[0] - a[0]) as f64, (e[1] - a[1]) as f64);
+                let long = dx.abs().max(dy.abs()) > w as f64;
+                let (ax, ay) = (a[0] as f64, a[1] as f64);
+                let mut keep = 0u8;
+                for q in 0..4 {
+                    let (ux, uy) = (cx[q & 1] - ax, cy[q >> 1] - ay);
+                    keep |= ((!long | line_near_square(dx, dy, ux, uy, r)) as u8) << q;
+                }
+                self.quad[j] &= keep;
+            }
+            self.crossing = crossing;
+            self.nodes[id].classified = true;
+        }
+        // the positions of the child's segments in the parent's list, then the list
+        let mut at = std::mem::take(&mut self.crossing);
+        if at.len() < hi - lo {
+            at.resize(hi - lo, 0);
+        }
+        let mut len = 0;
+        for (k, &m) in self.quad[lo..hi].iter().enumerate() {
+            at[len] = k as u32;
+            len += ((m >> q) & 1) as usize;
+        }
+        let first = self.ids.len();
+        for &k in &at[..len] {
+            let j = lo + k as usize;
+            self.ids.push(self.ids[j]);
+            self.boxes.push(self.boxes[j]);
+        }
+        self.quad.resize(self.ids.len(), 0);
+        self.crossing = at;
+        let (qx, qy) = ((q & 1) as i64, (q >> 1) as i64);
+        let c = self.push_node((n.x0 + (qx << h), n.y0 + (qy << h), h, n.depth + 1), first);
+        self.nodes[id].child[q] = c;
     }
 }
 
@@ -539,6 +795,19 @@ fn cmp_turn(back: IPoint, a: IPoint, b: IPoint) -> Ordering {
     half(a).cmp(&half(b)).then_with(|| 0.cmp(&cross(a, b)))
 }
 
+/// `v` as `f64` to within two roundings (relative error below 2^-51), from its two 64-bit
+/// halves: a filter's value, where `v as f64` calls a slow software conversion.
+#[inline(always)]
+fn approx_f64(v: i128) -> f64 {
+    let m = v.unsigned_abs();
+    let f = (m >> 64) as u64 as f64 * 18_446_744_073_709_551_616.0 + m as u64 as f64;
+    if v < 0 {
+        -f
+    } else {
+        f
+    }
+}
+
 /// An exact parameter `n/d` along an oriented segment, `d > 0`.
 #[derive(Debug, Clone, Copy)]
 struct Param {
@@ -553,7 +822,7 @@ impl Param {
         Self {
             n,
             d,
-            f: n as f64 / d as f64,
+            f: approx_f64(n) / approx_f64(d),
         }
     }
 
@@ -591,13 +860,15 @@ struct Exit {
 }
 
 struct Walker<'a> {
-    segs: &'a [(IPoint, IPoint)],
+    segs: Segments<'a>,
     grid: SegmentGrid,
     /// per segment, the last carrier scan that tested it
     stamp: Vec<u32>,
     tag: u32,
     /// collinear segments met along the current carrier, with their parameter ranges
     collinear: Vec<(u32, Param, Param)>,
+    /// positions in a leaf's list whose boxes meet a query (see [`SegmentGrid::met`])
+    met: Vec<u32>,
 }
 
 /// A vertex of the walk: its origin, exact and approximate positions, the input segments
@@ -613,7 +884,7 @@ struct Step {
 
 impl<'a> Walker<'a> {
     fn oriented(&self, seg: u32, forward: bool) -> (IPoint, IPoint) {
-        let (c, e) = self.segs[seg as usize];
+        let (c, e) = self.segs.get(seg);
         if forward {
             (c, e)
         } else {
@@ -632,14 +903,13 @@ impl<'a> Walker<'a> {
         out.clear();
         let mut end: Option<(Origin, IPoint)> = None;
         let mut through: Option<u32> = None;
-        let ((i0, i1), _) = self.grid.leaf(self.segs, approx.x as i64, approx.y as i64);
-        let (lo, hi) = query32(approx, approx);
-        for i in i0..i1 {
-            if box_misses(&self.grid.boxes[i], lo, hi) {
-                continue;
-            }
-            let u = self.grid.ids[i];
-            let (c, e) = self.segs[u as usize];
+        let (range, _) = self.grid.leaf(self.segs, approx.x as i64, approx.y as i64);
+        let q = query32(approx, approx);
+        let mut met = std::mem::take(&mut self.met);
+        let n = self.grid.met(range, &q, &mut met);
+        for &i in &met[..n] {
+            let u = self.grid.ids[i as usize];
+            let (c, e) = self.segs.get(u);
             if !v.on_segment(c, e, approx) {
                 continue;
             }
@@ -667,6 +937,7 @@ impl<'a> Walker<'a> {
                 });
             }
         }
+        self.met = met;
         match (end, through) {
             (Some((o, p)), _) => Some((o, Some(p))),
             (None, Some(u)) => Some((Origin::Cross(u, u), None)),
@@ -697,7 +968,7 @@ impl<'a> Walker<'a> {
         let mut t = car.t.f;
         loop {
             let p = fa + d * t;
-            let ((i0, i1), [x0, y0, w]) = self.grid.leaf(self.segs, p.x as i64, p.y as i64);
+            let (range, [x0, y0, w]) = self.grid.leaf(self.segs, p.x as i64, p.y as i64);
             // where the segment leaves the leaf's square
             let exit_x = if d.x > 0.0 {
                 ((x0 + w) as f64 - fa.x) / d.x
@@ -716,22 +987,32 @@ impl<'a> Walker<'a> {
             let exit = exit_x.min(exit_y).max(t);
             // the piece of the carrier in this leaf, up to the best event so far
             let end = fa + d * exit.min(best.f).min(1.0);
-            let (lo, hi) = query32(p.inf(&end) - pad, p.sup(&end) + pad);
-            for i in i0..i1 {
-                if box_misses(&self.grid.boxes[i], lo, hi) {
-                    continue;
-                }
-                let u = self.grid.ids[i];
-                if u == car.seg || self.stamp[u as usize] == self.tag {
-                    continue;
-                }
-                let (c, e) = self.segs[u as usize];
+            let q = query32(p.inf(&end) - pad, p.sup(&end) + pad);
+            let mut met = std::mem::take(&mut self.met);
+            let n = self.grid.met(range, &q, &mut met);
+            // the segments not tested yet on this carrier, then those of them whose end
+            // points are not both strictly on one side of its line (both in place, in order
+            // and without branches), are tested in full
+            let mut k = 0;
+            for j in 0..n {
+                let u = self.grid.ids[met[j] as usize];
+                let fresh = (u != car.seg) & (self.stamp[u as usize] != self.tag);
                 self.stamp[u as usize] = self.tag;
+                met[k] = u;
+                k += fresh as usize;
+            }
+            let mut m = 0;
+            for j in 0..k {
+                let u = met[j];
+                let (c, e) = self.segs.get(u);
+                let (oc, oe) = (orient(a, b, c), orient(a, b, e));
+                met[m] = u;
+                m += !(((oc > 0) & (oe > 0)) | ((oc < 0) & (oe < 0))) as usize;
+            }
+            for &u in &met[..m] {
+                let (c, e) = self.segs.get(u);
                 let oc = orient(a, b, c);
                 let oe = orient(a, b, e);
-                if (oc > 0 && oe > 0) || (oc < 0 && oe < 0) {
-                    continue;
-                }
                 if oc == 0 && oe == 0 {
                     let (pc, pe) = (param_on(a, b, c), param_on(a, b, e));
                     let (pc, pe) = (Param::new(pc.0, pc.1), Param::new(pe.0, pe.1));
@@ -758,6 +1039,7 @@ impl<'a> Walker<'a> {
                     best = p;
                 }
             }
+            self.met = met;
             if exit >= 1.0 || best.f + eps < exit {
                 break;
             }
@@ -846,7 +1128,7 @@ impl<'a> Walker<'a> {
                         let other = exits
                             .iter()
                             .find(|e| {
-                                let (p, q) = self.segs[e.seg as usize];
+                                let (p, q) = self.segs.get(e.seg);
                                 orient(c.a, c.b, p) != 0 || orient(c.a, c.b, q) != 0
                             })
                             .map(|e| e.seg)?;
@@ -925,18 +1207,22 @@ impl<'a> Walker<'a> {
 /// removed) are left out. End point `k` of segment `i` is [`Origin::End`]`(i, k == 1)`,
 /// crossings are [`Origin::Cross`], as in [`super::exact::outer_cycles`].
 ///
-/// Returns `None` if a coordinate is beyond [`super::exact::COORD_LIMIT`], a start is
-/// not an end point of a segment, or a walk does not close (which exact predicates rule out;
-/// it guards against a logic error, not against input).
+/// `layout` holds the place of each of `segments` ([`Layout::add`]; its box, inside
+/// [`super::exact::COORD_LIMIT`], holds them all).
+///
+/// Returns `None` if `layout` is not that of `segments`, a start is not an end point of a
+/// segment, or a walk does not close (which exact predicates rule out; it guards against a
+/// logic error, not against input).
 pub(crate) fn walk_outer_cycles(
-    segments: &[(IPoint, IPoint)],
+    segments: Segments,
+    layout: Layout,
     starts: &[IPoint],
 ) -> Option<Vec<Cycle>> {
     let segs = segments;
     if segs.is_empty() {
         return Some(Vec::new());
     }
-    let grid = SegmentGrid::new(segs)?;
+    let grid = SegmentGrid::new(segs, layout)?;
     let mut w = Walker {
         grid,
         segs,
@@ -944,18 +1230,27 @@ pub(crate) fn walk_outer_cycles(
         stamp: vec![0; segs.len()],
         tag: 0,
         collinear: Vec::new(),
+        met: Vec::new(),
     };
     let limit = 16 * segs.len() + 64;
     let mut cycles: Vec<Cycle> = Vec::new();
-    let mut on_ccw: HashSet<IPoint> = HashSet::new();
+    // the vertices of the counter-clockwise cycles so far, sorted when a start is looked up
+    // (most views have one start)
+    let mut on_ccw: Vec<IPoint> = Vec::new();
+    let mut sorted = 0;
     let mut visited: Vec<IPoint> = Vec::new();
     for &p in starts {
-        if on_ccw.contains(&p) {
+        if on_ccw.len() > sorted {
+            on_ccw.sort_unstable();
+            on_ccw.dedup();
+            sorted = on_ccw.len();
+        }
+        if on_ccw.binary_search(&p).is_ok() {
             continue;
         }
         let c = w.walk(p, limit, &mut visited)?;
         if c.vertices.len() >= 3 && crate::geometry::polygon::signed_area(&c.points) > 0.0 {
-            on_ccw.extend(visited.iter().copied());
+            on_ccw.extend_from_slice(&visited);
         }
         if c.vertices.len() < 3 {
             continue;
@@ -1072,8 +1367,16 @@ mod tests {
 
     fn same_outer_boundary(segs: &[(IPoint, IPoint)], what: &str) {
         let full = top_level(&outer_cycles(segs).unwrap());
+        // each segment's end points apart in the list of points
+        let points: Vec<IPoint> = segs.iter().flat_map(|&(a, b)| [a, b]).collect();
+        let ends: Vec<[u32; 2]> = (0..segs.len() as u32).map(|i| [2 * i, 2 * i + 1]).collect();
+        let indexed = Segments {
+            points: &points,
+            ends: &ends,
+        };
         let walked = top_level(
-            &walk_outer_cycles(segs, &component_starts(segs))
+            &Layout::of(indexed)
+                .and_then(|l| walk_outer_cycles(indexed, l, &component_starts(segs)))
                 .unwrap_or_else(|| panic!("{what}: the walk failed")),
         );
         assert_eq!(full.len(), walked.len(), "{what}: number of outer cycles");
