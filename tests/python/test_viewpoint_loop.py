@@ -110,6 +110,20 @@ def test_no_run_ends_converged_on_a_trap(meshes):
                     assert res.answer.delta <= min(v.delta for v in res.views if v.feasible and v.bowl == res.answer.bowl) * (1 + 5e-3)
 
 
+def test_the_move_back_finds_the_answer_of_a_given_up_bowl(meshes):
+    """On pebble 2 every descent ends in traps and the bowls are given up; the run still
+    answers with the best feasible view it saw and moves back to it: the view it sees there
+    is the answer's bowl (once it was lost, as given up, and the camera stood at a view
+    without a grasp)."""
+    r0 = random_rotations(3, seed=1002)[1]
+    res = ViewpointLoop(MeshViewSource(meshes["pebble 2"]), paper_gripper(), strategy="adaptive").run(r0)
+    assert not res.certified and res.answer is not None and res.answer.feasible
+    back = res.views[-1]
+    assert back.role == "return"
+    assert res.camera_at_answer and res.answer is back
+    assert back.grasp is not None and back.delta == pytest.approx(res.lowest.delta, rel=1e-6)
+
+
 # ------------------------------------------------------------------ regressions
 
 

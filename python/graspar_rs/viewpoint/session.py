@@ -266,7 +266,8 @@ class Session:
             The view's role: ``"start"``, ``"search"``, ``"step"``, ``"probe"`` or ``"return"``.
         track : View or None
             The view whose bowl to follow (the nearest bottom within the track limit that no
-            given-up bowl continues); None takes the best feasible bowl not given up.
+            given-up bowl continues, or for ``"return"`` the nearest one); None takes the best
+            feasible bowl not given up.
 
         Returns
         -------
@@ -318,7 +319,10 @@ class Session:
             bowl = self._new_bowl()
         else:
             g, cost = nearest_bowl(plan, view.pose, view.centroid, track.grasp, track.pose, track.centroid)
-            if g is not None and cost <= self.settings.track_limit and not self.is_given_up(g, view):
+            # going back to the answer, its bowl is followed even when it was given up (the
+            # answer of a run that ended on a trap is the best feasible view it saw)
+            ignore_give_ups = role == "return"
+            if g is not None and cost <= self.settings.track_limit and (ignore_give_ups or not self.is_given_up(g, view)):
                 grasp, bowl = g, track.bowl
             else:
                 grasp, bowl = None, -1
