@@ -110,6 +110,23 @@ def test_no_run_ends_converged_on_a_trap(meshes):
                     assert res.answer.delta <= min(v.delta for v in res.views if v.feasible and v.bowl == res.answer.bowl) * (1 + 5e-3)
 
 
+def test_a_kink_does_not_hide_the_downhill_direction(meshes):
+    """Regression: from this start on faceted rock 2 the descent certified a view at a kink
+    (its own gradient 5.7 δ-units per radian) by the cutting planes of views on other sides;
+    5° away in the view's downhill direction δ was 0.73 % lower (oracles.neighbour_drop).
+    Now a view in that direction is required, and the run either certifies a true bottom
+    or says it did not."""
+    mesh, gripper = meshes["faceted 2"], paper_gripper()
+    r0 = random_rotations(3, seed=1009)[0]
+    res = ViewpointLoop(MeshViewSource(mesh), gripper, strategy="adaptive").run(r0)
+    assert res.answer is not None and res.answer.feasible
+    if res.certified:
+        ratio, where = neighbour_drop(mesh, gripper, res.answer.rotation, res.answer.grasp)
+        assert ratio >= 1 - 5e-3, (where, ratio)
+    else:
+        assert res.reason in ("uncertified", "max_views")
+
+
 def test_the_move_back_finds_the_answer_of_a_given_up_bowl(meshes):
     """On pebble 2 every descent ends in traps and the bowls are given up; the run still
     answers with the best feasible view it saw and moves back to it: the view it sees there

@@ -118,8 +118,10 @@ class AdaptiveDescent:
     base's δ are checked (:func:`~graspar_rs.viewpoint.model.check`), the camera's view
     first; the run ends with ``"bottom"`` at the first that passes (the camera then goes
     back to it, one more move, unless it is the camera's view). A probe goes ``0.4 ·
-    certify_deg`` from the base where the cutting planes' lower bound is weakest, at least
-    ``0.3 · certify_deg`` from every view of the bowl; a probe that finds a lower feasible
+    certify_deg`` from the base: in the base's own downhill direction when no view of the
+    bowl lies there yet and the base's tangent plane falls by more than the tolerance within
+    the radius (the certificate requires one), else where the cutting planes' lower bound is
+    weakest; at least ``0.3 · certify_deg`` from every view of the bowl; a probe that finds a lower feasible
     view makes it the base. Six probes in a row that neither certify nor lower the base end
     the run ``"uncertified"``.
 
@@ -322,7 +324,7 @@ class AdaptiveDescent:
         if d.probes >= MAX_PROBES:
             return None
         d.probes += 1
-        return _Move(weakest_point(d.base, chain, rho, PROBE_RING * rho, KEEP_AWAY * rho), "probe", 0.0)
+        return _Move(weakest_point(d.base, chain, rho, PROBE_RING * rho, KEEP_AWAY * rho, st.tolerance), "probe", 0.0)
 
     @staticmethod
     def _line_minimum(base: View, v: View, r: np.ndarray) -> Optional[np.ndarray]:

@@ -33,7 +33,12 @@ tolerance within the radius while δ goes on falling beyond it, and a squeezed o
 on down (seen in MuJoCo on an ellipsoid: 55°, 3 % lower) — and the tracked bowl is not *shallow*: when its barrier in the view (``Grasp2D.depth``) is
 below :data:`SHALLOW` tolerances and the view holds a lower bowl, a small turn can merge the
 two, and the tracked δ then jumps down to the other's — a jump no model of δ built from
-views on the near side can foresee (seen on faceted rocks: 2 % lower within 4°).
+views on the near side can foresee (seen on faceted rocks: 2 % lower within 4°),
+and the view's own downhill direction has been looked at: when the view's tangent plane
+falls by more than the tolerance within the radius, a view of the bowl must lie within
+30° of that direction (:func:`downhill_gap`). At a kink the planes of views on other sides
+can hide that fall, yet δ may kink downwards there too (seen on a faceted rock: certified,
+and 0.73 % lower 5° away).
 """
 
 from __future__ import annotations
@@ -70,6 +75,9 @@ MIN_CURVATURE = 0.05
 #: a bowl whose barrier in its view is below this many tolerances, beside a lower bowl, is
 #: not certified (the two may merge within the radius and the tracked δ jump down)
 SHALLOW = 2.0
+#: a view whose own tangent plane falls by more than the tolerance within the radius needs a
+#: view of the bowl within this angle (radians) of its downhill direction
+DOWNHILL_COVER = math.radians(30.0)
 
 
 @dataclass(frozen=True)
@@ -226,6 +234,26 @@ def largest_gap(rs: Sequence[np.ndarray]) -> Tuple[float, float]:
     gaps = np.diff(np.r_[a, a[0] + 2 * math.pi])
     k = int(np.argmax(gaps))
     return float(gaps[k]), float(a[k] + 0.5 * gaps[k])
+
+
+def downhill_gap(center: Sample, others: Sequence[Sample], radius: float, allowed: float) -> Optional[np.ndarray]:
+    """The centre's downhill direction (a unit vector of its chart) when its own tangent plane
+    falls by more than ``allowed`` within ``radius`` and no other view lies within
+    :data:`DOWNHILL_COVER` of that direction, between :data:`MIN_SPREAD` and :data:`REACH`
+    radii away; else None.
+
+    At a kink the centre's gradient is that of one smooth piece. The cutting planes of views
+    on other sides may hide that piece's fall, yet δ can also kink downwards (another
+    contact taking over), and only a view in the fall's direction shows which it is."""
+    gn = float(np.linalg.norm(center.grad))
+    if gn * radius <= allowed:
+        return None
+    u = -center.grad / gn
+    for s in others:
+        if MIN_SPREAD * radius <= s.distance <= REACH * radius:
+            if float(s.r @ u) >= s.distance * math.cos(DOWNHILL_COVER):
+                return None
+    return u
 
 
 def quadratic_min_on_disk(g: np.ndarray, H: np.ndarray, radius: float) -> Tuple[float, np.ndarray]:
@@ -465,7 +493,10 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     else:
         settled = False
     too_shallow = center.grasp is not None and shallow(center, tolerance)
-    passed = method != "none" and bound >= d0 - allowed and not lower and settled and center.feasible and not too_shallow
+    downhill = downhill_gap(c, others, radius, allowed)
+    passed = (
+        method != "none" and bound >= d0 - allowed and not lower and settled and center.feasible and not too_shallow and downhill is None
+    )
     if passed:
         detail = ""
     elif not center.feasible:
@@ -488,6 +519,8 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
         detail = f"no model: {why}, and views all around for the cutting planes"
     elif bound < d0 - allowed:
         detail = f"the {method} model allows δ {100 * (d0 - bound) / d0:.2f} % lower within the radius"
+    elif downhill is not None:
+        detail = "no view of the bowl in the view's own downhill direction, where its tangent plane falls by more than the tolerance"
     else:
         detail = f"the {method} model's lowest point is at the radius: the bottom lies further on"
     cert = Certificate(
@@ -626,7 +659,9 @@ def propose(center: View, chain: Sequence[View], trust: float, H: np.ndarray, re
     return Proposal(r, c.delta - v)
 
 
-def weakest_point(center: View, chain: Sequence[View], radius: float, ring: float, keep_away: float) -> np.ndarray:
+def weakest_point(
+    center: View, chain: Sequence[View], radius: float, ring: float, keep_away: float, tolerance: Optional[float] = None
+) -> np.ndarray:
     """Where the cutting planes' bound is lowest on a circle around ``center``: the probe that tells the certificate most.
 
     The circle has radius ``ring`` in the centre's chart; points nearer than ``keep_away``
@@ -644,6 +679,10 @@ def weakest_point(center: View, chain: Sequence[View], radius: float, ring: floa
         Radius of the circle searched, radians.
     keep_away : float
         Least distance from the bowl's views, radians.
+    tolerance : float, optional
+        The certificate's relative tolerance on δ. Given, and the centre's own downhill
+        direction lacks a view (:func:`downhill_gap`), the point of the circle in that
+        direction comes first.
 
     Returns
     -------
@@ -676,4 +715,11 @@ def weakest_point(center: View, chain: Sequence[View], radius: float, ring: floa
     vals = np.where(dist >= keep_away, vals, np.inf)
     if not np.isfinite(vals).any():
         return cand[int(np.argmax(dist))]
+    if tolerance is not None:
+        u = downhill_gap(pts[0], planes[1:], radius, tolerance * pts[0].delta)
+        if u is not None:
+            # the certificate needs a view in the centre's own downhill direction first
+            k = int(np.argmax(cand @ u))
+            if dist[k] >= keep_away:
+                return cand[k]
     return cand[int(np.argmin(vals))]
