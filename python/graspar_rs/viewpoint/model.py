@@ -34,11 +34,12 @@ on down (seen in MuJoCo on an ellipsoid: 55°, 3 % lower) — and the tracked bo
 below :data:`SHALLOW` tolerances and the view holds a lower bowl, a small turn can merge the
 two, and the tracked δ then jumps down to the other's — a jump no model of δ built from
 views on the near side can foresee (seen on faceted rocks: 2 % lower within 4°),
-and the view's own downhill direction has been looked at: when the view's tangent plane
-falls by more than the tolerance within the radius, a view of the bowl must lie within
-30° of that direction (:func:`downhill_gap`). At a kink the planes of views on other sides
-can hide that fall, yet δ may kink downwards there too (seen on a faceted rock: certified,
-and 0.73 % lower 5° away).
+and the view is not on a slope: when its own tangent plane falls by more than a quarter of
+the tolerance within the radius, a view of the bowl within 30° of its downhill direction
+must be no lower (:func:`downhill`), i.e. δ kinks upwards there. The squeezed object feels
+the slope: seen in MuJoCo on an ellipsoid certified on a long gentle flank (turned 76°,
+4 % lower) and on a faceted rock whose downhill direction was hidden by the planes of
+views on other sides (0.73 % lower 5° away).
 """
 
 from __future__ import annotations
@@ -75,8 +76,10 @@ MIN_CURVATURE = 0.05
 #: a bowl whose barrier in its view is below this many tolerances, beside a lower bowl, is
 #: not certified (the two may merge within the radius and the tracked δ jump down)
 SHALLOW = 2.0
-#: a view whose own tangent plane falls by more than the tolerance within the radius needs a
-#: view of the bowl within this angle (radians) of its downhill direction
+#: a view whose own tangent plane falls by more than this fraction of the tolerance within
+#: the radius is on a slope unless a view of the bowl within DOWNHILL_COVER (radians) of its
+#: downhill direction is no lower
+SLOPE_FRACTION = 0.25
 DOWNHILL_COVER = math.radians(30.0)
 
 
@@ -236,24 +239,39 @@ def largest_gap(rs: Sequence[np.ndarray]) -> Tuple[float, float]:
     return float(gaps[k]), float(a[k] + 0.5 * gaps[k])
 
 
-def downhill_gap(center: Sample, others: Sequence[Sample], radius: float, allowed: float) -> Optional[np.ndarray]:
-    """The centre's downhill direction (a unit vector of its chart) when its own tangent plane
-    falls by more than ``allowed`` within ``radius`` and no other view lies within
-    :data:`DOWNHILL_COVER` of that direction, between :data:`MIN_SPREAD` and :data:`REACH`
-    radii away; else None.
+@dataclass(frozen=True)
+class Downhill:
+    """What the views say about the centre's own downhill direction (:func:`downhill`)."""
 
-    At a kink the centre's gradient is that of one smooth piece. The cutting planes of views
-    on other sides may hide that piece's fall, yet δ can also kink downwards (another
-    contact taking over), and only a view in the fall's direction shows which it is."""
+    #: unit vector of the centre's chart: minus its gradient's direction
+    direction: np.ndarray
+    #: a view of the bowl lies within :data:`DOWNHILL_COVER` of it
+    looked: bool
+    #: one of those views is no lower than the centre: δ turns upwards there
+    rises: bool
+
+
+def downhill(center: Sample, others: Sequence[Sample], radius: float, allowed: float) -> Optional[Downhill]:
+    """The centre's downhill direction and what the views within :data:`DOWNHILL_COVER` of it
+    (between :data:`MIN_SPREAD` and :data:`REACH` radii away) show, when its own tangent plane
+    falls by more than :data:`SLOPE_FRACTION` of ``allowed`` within ``radius``; else None
+    (the view is nearly stationary).
+
+    A view whose gradient does not vanish is a bottom only at a kink where δ turns upwards in
+    that direction: the squeezed object feels the slope and turns down it. The cutting
+    planes of views on other sides may hide the fall, δ may kink downwards as well (another
+    contact taking over) or fall on gently beyond the radius (a saddle, or the long flank of
+    an ellipsoid); only a view in the fall's direction that is no lower shows the kink."""
     gn = float(np.linalg.norm(center.grad))
-    if gn * radius <= allowed:
+    if gn * radius <= SLOPE_FRACTION * allowed:
         return None
     u = -center.grad / gn
+    looked = rises = False
     for s in others:
-        if MIN_SPREAD * radius <= s.distance <= REACH * radius:
-            if float(s.r @ u) >= s.distance * math.cos(DOWNHILL_COVER):
-                return None
-    return u
+        if MIN_SPREAD * radius <= s.distance <= REACH * radius and float(s.r @ u) >= s.distance * math.cos(DOWNHILL_COVER):
+            looked = True
+            rises = rises or s.delta >= center.delta
+    return Downhill(u, looked, rises)
 
 
 def quadratic_min_on_disk(g: np.ndarray, H: np.ndarray, radius: float) -> Tuple[float, np.ndarray]:
@@ -493,10 +511,9 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     else:
         settled = False
     too_shallow = center.grasp is not None and shallow(center, tolerance)
-    downhill = downhill_gap(c, others, radius, allowed)
-    passed = (
-        method != "none" and bound >= d0 - allowed and not lower and settled and center.feasible and not too_shallow and downhill is None
-    )
+    fall = downhill(c, others, radius, allowed)
+    on_slope = fall is not None and not fall.rises
+    passed = method != "none" and bound >= d0 - allowed and not lower and settled and center.feasible and not too_shallow and not on_slope
     if passed:
         detail = ""
     elif not center.feasible:
@@ -519,8 +536,12 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
         detail = f"no model: {why}, and views all around for the cutting planes"
     elif bound < d0 - allowed:
         detail = f"the {method} model allows δ {100 * (d0 - bound) / d0:.2f} % lower within the radius"
-    elif downhill is not None:
-        detail = "no view of the bowl in the view's own downhill direction, where its tangent plane falls by more than the tolerance"
+    elif on_slope:
+        assert fall is not None  # on_slope needs the fall
+        detail = (
+            f"the view lies on a slope: its tangent plane falls {100 * float(np.linalg.norm(c.grad)) * radius / d0:.2f} % within "
+            "the radius and " + ("every view in its downhill direction is lower" if fall.looked else "no view lies in its downhill direction")
+        )
     else:
         detail = f"the {method} model's lowest point is at the radius: the bottom lies further on"
     cert = Certificate(
@@ -681,7 +702,7 @@ def weakest_point(
         Least distance from the bowl's views, radians.
     tolerance : float, optional
         The certificate's relative tolerance on δ. Given, and the centre's own downhill
-        direction lacks a view (:func:`downhill_gap`), the point of the circle in that
+        direction lacks a view (:func:`downhill`), the point of the circle in that
         direction comes first.
 
     Returns
@@ -716,10 +737,10 @@ def weakest_point(
     if not np.isfinite(vals).any():
         return cand[int(np.argmax(dist))]
     if tolerance is not None:
-        u = downhill_gap(pts[0], planes[1:], radius, tolerance * pts[0].delta)
-        if u is not None:
+        fall = downhill(pts[0], planes[1:], radius, tolerance * pts[0].delta)
+        if fall is not None and not fall.looked:
             # the certificate needs a view in the centre's own downhill direction first
-            k = int(np.argmax(cand @ u))
+            k = int(np.argmax(cand @ fall.direction))
             if dist[k] >= keep_away:
                 return cand[k]
     return cand[int(np.argmin(vals))]
