@@ -85,3 +85,20 @@ def test_squeeze_from_the_start_ends_where_the_loop_does():
             sq = squeeze(mesh, first.rotation, first.plan.best.center, first.plan.best.theta, g, open_delta=1.1 * first.plan.best.delta)
             assert sq.held
             assert sq.delta == pytest.approx(res.answer.delta, rel=1e-2), name
+
+
+def test_a_gentle_flank_is_not_certified():
+    """Regression: from this start on an ellipsoid 1 : 0.85 : 0.7 the loop once certified a
+    view on a long gentle flank (its exact slope 0.5 δ-units per radian: 0.3 % within the
+    certificate's 6°, inside the tolerance); squeezed there, the object turned 76° and
+    rested 4 % lower. A view whose tangent plane falls by more than a quarter of the
+    tolerance within the radius is now a bottom only where a view downhill is higher."""
+    g = paper_gripper()
+    mesh = scaled(shapes.ellipsoid(1.0, 0.85, 0.7, 24))
+    r0 = random_rotations(6, seed=101)[5]
+    res = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
+    assert res.certified
+    a = res.answer
+    sq = squeeze(mesh, a.rotation, a.grasp.center, a.grasp.theta, g, open_delta=1.1 * a.delta)
+    assert sq.held and sq.turned_deg <= 5.0
+    assert sq.delta == pytest.approx(a.delta, rel=5e-3)
