@@ -102,3 +102,21 @@ def test_a_gentle_flank_is_not_certified():
     sq = squeeze(mesh, a.rotation, a.grasp.center, a.grasp.theta, g, open_delta=1.1 * a.delta)
     assert sq.held and sq.turned_deg <= 5.0
     assert sq.delta == pytest.approx(a.delta, rel=5e-3)
+
+
+def test_a_level_direction_is_not_certified():
+    """Regression: on a nearly round ellipsoid (1 : 0.9 : 0.55) the loop once certified a bowl
+    with one level direction (δ within 0.06 % over 15°) by the cutting planes of views
+    around it that were no higher; squeezed there, the object drifted along that direction
+    and left the hand after 3 s. The views that surround a certified view must now rise
+    from it by the least curvature of a bowl."""
+    g = paper_gripper()
+    mesh = scaled(shapes.ellipsoid(1.0, 0.9, 0.55, 24))
+    r0 = random_rotations(6, seed=102)[4]
+    res = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
+    a = res.answer
+    assert a is not None and a.feasible
+    if res.certified:
+        sq = squeeze(mesh, a.rotation, a.grasp.center, a.grasp.theta, g, open_delta=1.1 * a.delta)
+        assert sq.held
+        assert sq.delta == pytest.approx(a.delta, rel=1e-2)

@@ -155,8 +155,9 @@ def test_rate_negligible_at_symmetric_view_stops():
     """Design note §6: contacts symmetric under a 120° turn about Z_g at equal depth leave the
     programme nothing to gain — the fixed schedule stops at once with 'stationary'. The
     adaptive rule does not take a stationary point for a bottom: it probes, and since this
-    source shows the same outline from everywhere (δ flat), certifies it. Tilt the depth and
-    the same outline gets a positive rate and a move."""
+    source shows the same outline from everywhere (δ level in every direction, where a
+    squeezed object drifts), it ends uncertified and says why. Tilt the depth and the same
+    outline gets a positive rate and a move."""
     t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
     r = 1 + 0.1 * np.cos(3 * t)
     pts = np.c_[r * np.cos(t), r * np.sin(t)]
@@ -168,7 +169,8 @@ def test_rate_negligible_at_symmetric_view_stops():
     assert res.moves == 0 and moves == []
     assert res.views[0].status == "stationary" and res.views[0].axis is None
     res = ViewpointLoop(CallbackViewSource(lambda: (pts, 0.7), lambda a, angle: None), gripper, strategy="adaptive").run()
-    assert res.reason == "bottom" and res.certified
+    assert res.reason == "uncertified" and not res.certified and res.answer is not None
+    assert "level" in res.certificate.detail
     assert res.moves >= 2 and {v.role for v in res.views[1:]} <= {"probe", "return"}
     tilted = CallbackViewSource(lambda: (pts, lambda p: 0.3 * p[:, 0]), lambda a, angle: None)
     res = ViewpointLoop(tilted, gripper, max_views=3).run()

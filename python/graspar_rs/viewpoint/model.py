@@ -21,7 +21,11 @@ built from (views of the bowl within twice the radius):
   between two views, at least :data:`MIN_CONCAVITY` δ/rad²). A lower bound of δ wherever δ
   curves down by no more than ``μ``, kinks upward included (a face of a faceted object
   turning edge-on makes δ a maximum of smooth pieces). It needs views all around the centre
-  (no angular gap of 150° or more).
+  (no angular gap of 150° or more) that rise from it by at least the least curvature of a
+  bowl (``δ_i ≥ δ₀ (1 + ½ · MIN_CURVATURE · |r_i|²)``): in a direction where δ stays level
+  the squeezed object drifts, and beyond the radius it may leave the hand (seen in MuJoCo
+  on an ellipsoid 1 : 0.9 : 0.55, δ level to 0.06 % over 15°: squeezed out after 3 s). A
+  view whose δ is level all around (a sphere) is therefore not certified.
 
 A view is certified when its grasp is feasible within the gripper's limits, no view of the
 bowl within the radius is lower by more than the tolerance, the better model's lowest
@@ -476,9 +480,13 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
     c, others = pts[0], [s for s in pts[1:] if 1e-6 < s.distance <= REACH * radius]
     d0 = c.delta
     allowed = tolerance * d0
+    # the views that surround the centre must rise from it by at least the least curvature
+    # of a bowl: a direction in which δ stays level is one the squeezed object drifts along
     spread = [s for s in others if s.distance >= MIN_SPREAD * radius]
-    gap, _ = largest_gap([s.r for s in spread])
+    rising = [s for s in spread if s.delta >= d0 * (1.0 + 0.5 * MIN_CURVATURE * s.distance**2)]
+    gap, _ = largest_gap([s.r for s in rising])
     surrounded = gap < math.radians(150.0)
+    level = not surrounded and largest_gap([s.r for s in spread])[0] < math.radians(150.0)
     near = [s for s in others if s.distance <= radius]
     lower_views = [s for s in near if s.delta < d0 - allowed]
     lower = bool(lower_views)
@@ -533,7 +541,9 @@ def check(center: View, chain: Sequence[View], radius: float, tolerance: float) 
             why = f"a quadratic misfit of {quad.margin / d0:.2%}"
         else:
             why = f"a quadratic that is no bowl (least curvature {float(np.linalg.eigvalsh(quad.H)[0]) / d0:+.3f} δ/rad²)"
-        detail = f"no model: {why}, and views all around for the cutting planes"
+        detail = f"no model: {why}, and views all around that rise from it for the cutting planes" + (
+            " (δ is level in some direction: the squeezed object may drift along it)" if level else ""
+        )
     elif bound < d0 - allowed:
         detail = f"the {method} model allows δ {100 * (d0 - bound) / d0:.2f} % lower within the radius"
     elif on_slope:
