@@ -290,23 +290,26 @@ fn silhouette_walked_from(
     check_rotation(rotation)?;
     let r = rotation;
     let verts = mesh.vertices();
-    // projection onto the gripper plane, and its bounding box
-    let (rx, ry) = (r.row(0), r.row(1));
+    // projection onto the gripper plane (computed again where needed rather than stored:
+    // the same expression gives the same bits), and its bounding box
+    let (rx, ry) = (
+        [r[(0, 0)], r[(0, 1)], r[(0, 2)]],
+        [r[(1, 0)], r[(1, 1)], r[(1, 2)]],
+    );
+    let project = |p: &[f64; 3]| -> [f64; 2] {
+        [
+            rx[0] * p[0] + rx[1] * p[1] + rx[2] * p[2],
+            ry[0] * p[0] + ry[1] * p[1] + ry[2] * p[2],
+        ]
+    };
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    let xy: Vec<[f64; 2]> = verts
-        .iter()
-        .map(|p| {
-            let q = [
-                rx[0] * p[0] + rx[1] * p[1] + rx[2] * p[2],
-                ry[0] * p[0] + ry[1] * p[1] + ry[2] * p[2],
-            ];
-            for k in 0..2 {
-                lo[k] = lo[k].min(q[k]);
-                hi[k] = hi[k].max(q[k]);
-            }
-            q
-        })
-        .collect();
+    for p in verts {
+        let q = project(p);
+        for k in 0..2 {
+            lo[k] = lo[k].min(q[k]);
+            hi[k] = hi[k].max(q[k]);
+        }
+    }
     let origin = [(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5];
     let half = (hi[0] - lo[0]).max(hi[1] - lo[1]) * 0.5;
     if !(half > 0.0 && half.is_finite()) {
@@ -316,9 +319,10 @@ fn silhouette_walked_from(
     let inv = 2f64.powi(40 - half.log2().ceil() as i32);
     const MAGIC: f64 = 6_755_399_441_055_744.0;
     let lim = COORD_LIMIT as f64;
-    let grid: Vec<[i64; 2]> = xy
+    let grid: Vec<[i64; 2]> = verts
         .iter()
-        .map(|q| {
+        .map(|p| {
+            let q = project(p);
             let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
             [g(q[0], origin[0]), g(q[1], origin[1])]
         })
@@ -407,7 +411,10 @@ fn silhouette_walked_from(
         )
     })?;
     // unrounded coordinates
-    let at = |v: u32| Vec2::new(xy[v as usize][0], xy[v as usize][1]);
+    let at = |v: u32| {
+        let q = project(&verts[v as usize]);
+        Vec2::new(q[0], q[1])
+    };
     let seg_xy = |i: u32| -> (Vec2, Vec2) {
         let [a, b] = topo.ends[edge_of[i as usize] as usize];
         (at(a), at(b))
