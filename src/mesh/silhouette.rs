@@ -525,6 +525,11 @@ fn walk_segments(
     let sample = edge_of.iter().step_by(every).map(|&e| seg(e));
     let mut layout = Layout::new(bounds.0, bounds.1, edge_of.len(), sample);
     let mut low: Vec<Option<[i64; 2]>> = vec![None; n as usize];
+    // one part (the usual case): every candidate's end points count, and the lowest then
+    // leftmost is the least of one key per point, kept without branches
+    let single = n == 1;
+    let key = |p: [i64; 2]| ((p[1] as i128) << 64) | ((p[0] as u64) ^ (1 << 63)) as i128;
+    let mut least = i128::MAX;
     let ends = edge_of
         .iter()
         .map(|&e| {
@@ -533,7 +538,14 @@ fn walk_segments(
             if let Some(l) = layout.as_mut() {
                 l.add(a, b);
             }
-            if a != b {
+            if single {
+                let k = if a != b {
+                    key(a).min(key(b))
+                } else {
+                    i128::MAX
+                };
+                least = least.min(k);
+            } else if a != b {
                 if let Some(slot) = comp.get(v as usize).and_then(|&c| low.get_mut(c as usize)) {
                     for p in [a, b] {
                         match slot {
@@ -546,6 +558,9 @@ fn walk_segments(
             [v, w]
         })
         .collect();
+    if single && least != i128::MAX {
+        low[0] = Some([((least as u64) ^ (1 << 63)) as i64, (least >> 64) as i64]);
+    }
     (ends, low.into_iter().flatten().collect(), layout)
 }
 
