@@ -543,17 +543,21 @@ impl SegmentGrid {
         if near.len() < total {
             near.resize(total, 0);
         }
+        // the cell's own short segments come last of the short ones, `near[own..n]`
+        let mut own = 0;
         for rr in r.saturating_sub(1)..=r {
             for cc in c.saturating_sub(1)..=c {
                 let j = rr * nx + cc;
                 let need = (cc < c) as u8 | ((rr < r) as u8) << 1;
                 let (t0, t1) = (self.start[j] as usize, self.start[j + 1] as usize);
+                own = n;
                 for (&u, &bits) in self.items[t0..t1].iter().zip(&self.reach[t0..t1]) {
                     near[n] = u;
                     n += (bits & need == need) as usize;
                 }
             }
         }
+        let own = own..n;
         for &u in &self.long_items[self.long_start[k] as usize..self.long_start[k + 1] as usize] {
             near[n] = u;
             n += 1;
@@ -562,12 +566,13 @@ impl SegmentGrid {
         self.ids.resize(lo + n, 0);
         self.boxes.resize(lo + n, [0.0; 4]);
         let mut end = lo;
-        for &u in &near[..n] {
+        for (i, &u) in near[..n].iter().enumerate() {
             let (a, b) = segs.get(u);
             let bx = box32(a, b);
             self.ids[end] = u;
             self.boxes[end] = bx;
-            end += meets_square(a, b, &bx, x0, y0, w) as usize;
+            // a short segment cornered in this cell lies in its padded square: kept
+            end += (own.contains(&i) || meets_square(a, b, &bx, x0, y0, w)) as usize;
         }
         self.ids.truncate(end);
         self.boxes.truncate(end);
