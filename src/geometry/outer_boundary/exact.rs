@@ -214,71 +214,81 @@ fn within_box(a: IPoint, b: IPoint, p: IPoint) -> bool {
         && p[1] <= a[1].max(b[1])
 }
 
-/// Outer boundary of every connected component of the arrangement of `segments`, each walked
-/// counter-clockwise from its lowest vertex (components nested in another's holes included;
-/// the caller decides what to keep). Zero-length segments are ignored. End point `k` of
-/// segment `i` is [`Origin::End`]`(i, k == 1)`; crossings are [`Origin::Cross`].
-///
-/// Returns `None` if a coordinate is beyond [`COORD_LIMIT`] or a walk does not close (which
-/// exact predicates rule out; it guards against a logic error, not against input).
-pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> {
-    if segments
-        .iter()
-        .any(|(a, b)| a.iter().chain(b.iter()).any(|c| c.abs() > COORD_LIMIT))
-    {
-        return None;
-    }
-    // unique segments, end points ordered, with the input segments they stand for
-    let mut order: Vec<u32> = (0..segments.len() as u32)
-        .filter(|&i| segments[i as usize].0 != segments[i as usize].1)
-        .collect();
-    let norm = |i: u32| -> (IPoint, IPoint) {
-        let (a, b) = segments[i as usize];
-        if a <= b {
-            (a, b)
-        } else {
-            (b, a)
+/// The distinct segments of the input (zero-length ones dropped, end points ordered), each
+/// with the input segments it stands for: those of unique segment `s` are
+/// `src[src_off[s]..src_off[s + 1]]`.
+struct UniqueSegments {
+    segs: Vec<(IPoint, IPoint)>,
+    src_off: Vec<u32>,
+    src: Vec<u32>,
+}
+
+impl UniqueSegments {
+    fn of(segments: &[(IPoint, IPoint)]) -> Self {
+        let mut order: Vec<u32> = (0..segments.len() as u32)
+            .filter(|&i| segments[i as usize].0 != segments[i as usize].1)
+            .collect();
+        let norm = |i: u32| -> (IPoint, IPoint) {
+            let (a, b) = segments[i as usize];
+            if a <= b {
+                (a, b)
+            } else {
+                (b, a)
+            }
+        };
+        order.sort_unstable_by_key(|&i| norm(i));
+        let mut segs: Vec<(IPoint, IPoint)> = Vec::with_capacity(order.len());
+        let mut src_off: Vec<u32> = Vec::with_capacity(order.len() + 1);
+        let mut src: Vec<u32> = Vec::with_capacity(order.len());
+        for &i in &order {
+            let s = norm(i);
+            if segs.last() != Some(&s) {
+                segs.push(s);
+                src_off.push(src.len() as u32);
+            }
+            src.push(i);
         }
-    };
-    order.sort_unstable_by_key(|&i| norm(i));
-    let mut segs: Vec<(IPoint, IPoint)> = Vec::with_capacity(order.len());
-    let mut seg_src_off: Vec<u32> = Vec::with_capacity(order.len() + 1);
-    let mut seg_src: Vec<u32> = Vec::with_capacity(order.len());
-    for &i in &order {
-        let s = norm(i);
-        if segs.last() != Some(&s) {
-            segs.push(s);
-            seg_src_off.push(seg_src.len() as u32);
-        }
-        seg_src.push(i);
+        src_off.push(src.len() as u32);
+        Self { segs, src_off, src }
     }
-    seg_src_off.push(seg_src.len() as u32);
-    let ns = segs.len();
-    if ns == 0 {
-        return Some(Vec::new());
+
+    /// Representative input segment of unique segment `s`, for origins.
+    fn rep(&self, s: usize) -> u32 {
+        self.src[self.src_off[s] as usize]
     }
-    // representative input segment of each unique one, for origins
-    let rep = |s: usize| seg_src[seg_src_off[s] as usize];
+
+    /// The input segments unique segment `s` stands for.
+    fn sources(&self, s: usize) -> &[u32] {
+        &self.src[self.src_off[s] as usize..self.src_off[s + 1] as usize]
+    }
+}
+
+/// The vertices at the unique segments' end points: `[first, second]` of each.
+fn end_vertices(
+    segments: &[(IPoint, IPoint)],
+    unique: &UniqueSegments,
+    verts: &mut Vertices,
+) -> Vec<[u32; 2]> {
     let end_origin = |s: usize, second: bool| -> Origin {
-        let i = rep(s);
+        let i = unique.rep(s);
         // the unique segment's end points may be the input's in reverse order
-        let flipped = segments[i as usize].0 != segs[s].0;
+        let flipped = segments[i as usize].0 != unique.segs[s].0;
         Origin::End(i, second != flipped)
     };
-
-    let mut verts = Vertices {
-        ids: HashMap::with_capacity(ns * 2),
-        points: Vec::with_capacity(ns * 2),
-        origins: Vec::with_capacity(ns * 2),
-    };
-    let mut ends: Vec<[u32; 2]> = Vec::with_capacity(ns);
-    for (s, (a, b)) in segs.iter().enumerate() {
+    let mut ends: Vec<[u32; 2]> = Vec::with_capacity(unique.segs.len());
+    for (s, (a, b)) in unique.segs.iter().enumerate() {
         let va = verts.get(RPoint::int(*a), end_origin(s, false));
         let vb = verts.get(RPoint::int(*b), end_origin(s, true));
         ends.push([va, vb]);
     }
+    ends
+}
 
-    // crossings, T-junctions and collinear overlaps split segments
+/// The points where crossings, T-junctions and collinear overlaps split the unique segments,
+/// sorted by segment and then along it (crossing vertices are added to `verts`).
+fn split_points(unique: &UniqueSegments, ends: &[[u32; 2]], verts: &mut Vertices) -> Vec<Split> {
+    let segs = &unique.segs;
+    let ns = segs.len();
     let fsegs: Vec<(Vec2, Vec2)> = segs
         .iter()
         .map(|(a, b)| {
@@ -328,7 +338,10 @@ pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> 
                     }
                     let px = a[0] as i128 * td + tn * (b[0] - a[0]) as i128;
                     let py = a[1] as i128 * td + tn * (b[1] - a[1]) as i128;
-                    let v = verts.get(RPoint::reduced(px, py, td), Origin::Cross(rep(i), rep(j)));
+                    let v = verts.get(
+                        RPoint::reduced(px, py, td),
+                        Origin::Cross(unique.rep(i), unique.rep(j)),
+                    );
                     splits.push(Split {
                         seg: i as u32,
                         n: tn,
@@ -367,88 +380,140 @@ pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> 
         }
     }
     splits.sort_unstable_by(|x, y| x.seg.cmp(&y.seg).then(cmp_frac(x.n, x.d, y.n, y.d)));
+    splits
+}
 
-    // edges between consecutive vertices along each segment: (lo, hi, unique segment)
-    let mut edges: Vec<(u32, u32, u32)> = Vec::with_capacity(ns + splits.len());
-    let mut k = 0;
-    for (s, end) in ends.iter().enumerate() {
-        let mut prev = end[0];
-        while k < splits.len() && splits[k].seg as usize == s {
-            let v = splits[k].v;
+/// The edges of the arrangement, merged where several unique segments overlap: edge `e` runs
+/// between vertices `ends[e]` (lower index first) in direction `dir[e]`, and lies on the
+/// unique segments `seg[off[e]..off[e + 1]]`.
+struct Edges {
+    ends: Vec<[u32; 2]>,
+    dir: Vec<IPoint>,
+    off: Vec<u32>,
+    seg: Vec<u32>,
+}
+
+impl Edges {
+    /// The edges between consecutive vertices along each unique segment.
+    fn between(
+        segs: &[(IPoint, IPoint)],
+        ends: &[[u32; 2]],
+        splits: &[Split],
+        verts: &Vertices,
+    ) -> Self {
+        // edges between consecutive vertices along each segment: (lo, hi, unique segment)
+        let mut edges: Vec<(u32, u32, u32)> = Vec::with_capacity(segs.len() + splits.len());
+        let mut k = 0;
+        for (s, end) in ends.iter().enumerate() {
+            let mut prev = end[0];
+            while k < splits.len() && splits[k].seg as usize == s {
+                let v = splits[k].v;
+                if v != prev {
+                    edges.push((prev.min(v), prev.max(v), s as u32));
+                    prev = v;
+                }
+                k += 1;
+            }
+            let v = end[1];
             if v != prev {
                 edges.push((prev.min(v), prev.max(v), s as u32));
-                prev = v;
             }
-            k += 1;
         }
-        let v = end[1];
-        if v != prev {
-            edges.push((prev.min(v), prev.max(v), s as u32));
+        edges.sort_unstable();
+        // merged edges: end points, direction lo -> hi, and the unique segments on it
+        let mut e_ends: Vec<[u32; 2]> = Vec::with_capacity(edges.len());
+        let mut e_dir: Vec<IPoint> = Vec::with_capacity(edges.len());
+        let mut e_off: Vec<u32> = Vec::with_capacity(edges.len() + 1);
+        let mut e_seg: Vec<u32> = Vec::with_capacity(edges.len());
+        for &(u, v, s) in &edges {
+            if e_ends.last() != Some(&[u, v]) {
+                e_ends.push([u, v]);
+                let (a, b) = segs[s as usize];
+                let d = [b[0] - a[0], b[1] - a[1]];
+                // the segment runs a -> b; does the edge run lo -> hi the same way?
+                let forward = {
+                    let (pu, pv) = (&verts.points[u as usize], &verts.points[v as usize]);
+                    // compare along the dominant axis of the segment
+                    if d[0].abs() >= d[1].abs() {
+                        (cmp_frac(pu.x, pu.d, pv.x, pv.d) == Ordering::Less) == (d[0] > 0)
+                    } else {
+                        (cmp_frac(pu.y, pu.d, pv.y, pv.d) == Ordering::Less) == (d[1] > 0)
+                    }
+                };
+                e_dir.push(if forward { d } else { [-d[0], -d[1]] });
+                e_off.push(e_seg.len() as u32);
+            }
+            e_seg.push(s);
+        }
+        e_off.push(e_seg.len() as u32);
+        Self {
+            ends: e_ends,
+            dir: e_dir,
+            off: e_off,
+            seg: e_seg,
         }
     }
-    edges.sort_unstable();
-    // merged edges: end points, direction lo -> hi, and the unique segments on it
-    let nv = verts.points.len();
-    let mut e_ends: Vec<[u32; 2]> = Vec::with_capacity(edges.len());
-    let mut e_dir: Vec<IPoint> = Vec::with_capacity(edges.len());
-    let mut e_off: Vec<u32> = Vec::with_capacity(edges.len() + 1);
-    let mut e_seg: Vec<u32> = Vec::with_capacity(edges.len());
-    for &(u, v, s) in &edges {
-        if e_ends.last() != Some(&[u, v]) {
-            e_ends.push([u, v]);
-            let (a, b) = segs[s as usize];
-            let d = [b[0] - a[0], b[1] - a[1]];
-            // the segment runs a -> b; does the edge run lo -> hi the same way?
-            let forward = {
-                let (pu, pv) = (&verts.points[u as usize], &verts.points[v as usize]);
-                // compare along the dominant axis of the segment
-                if d[0].abs() >= d[1].abs() {
-                    (cmp_frac(pu.x, pu.d, pv.x, pv.d) == Ordering::Less) == (d[0] > 0)
-                } else {
-                    (cmp_frac(pu.y, pu.d, pv.y, pv.d) == Ordering::Less) == (d[1] > 0)
-                }
-            };
-            e_dir.push(if forward { d } else { [-d[0], -d[1]] });
-            e_off.push(e_seg.len() as u32);
-        }
-        e_seg.push(s);
-    }
-    e_off.push(e_seg.len() as u32);
-    let ne = e_ends.len();
 
-    // adjacency sorted by angle: (direction out of the vertex, neighbour, edge)
-    let mut deg = vec![0u32; nv + 1];
-    for e in &e_ends {
-        deg[e[0] as usize + 1] += 1;
-        deg[e[1] as usize + 1] += 1;
+    /// The unique segments edge `e` lies on.
+    fn segments(&self, e: u32) -> &[u32] {
+        &self.seg[self.off[e as usize] as usize..self.off[e as usize + 1] as usize]
     }
-    for v in 0..nv {
-        deg[v + 1] += deg[v];
+}
+
+/// The edges at each vertex sorted by angle: vertex `v`'s are `adj[deg[v]..deg[v + 1]]`, each
+/// as (direction out of the vertex, neighbour, edge).
+struct Adjacency {
+    deg: Vec<u32>,
+    adj: Vec<(IPoint, u32, u32)>,
+}
+
+impl Adjacency {
+    fn new(nv: usize, edges: &Edges) -> Self {
+        let ne = edges.ends.len();
+        let mut deg = vec![0u32; nv + 1];
+        for e in &edges.ends {
+            deg[e[0] as usize + 1] += 1;
+            deg[e[1] as usize + 1] += 1;
+        }
+        for v in 0..nv {
+            deg[v + 1] += deg[v];
+        }
+        let mut fill = deg.clone();
+        let mut adj: Vec<(IPoint, u32, u32)> = vec![([0, 0], 0, 0); 2 * ne];
+        for (e, &[u, v]) in edges.ends.iter().enumerate() {
+            let d = edges.dir[e];
+            adj[fill[u as usize] as usize] = (d, v, e as u32);
+            fill[u as usize] += 1;
+            adj[fill[v as usize] as usize] = ([-d[0], -d[1]], u, e as u32);
+            fill[v as usize] += 1;
+        }
+        for v in 0..nv {
+            adj[deg[v] as usize..deg[v + 1] as usize].sort_unstable_by(|x, y| cmp_angle(x.0, y.0));
+        }
+        Self { deg, adj }
     }
-    let mut fill = deg.clone();
-    let mut adj: Vec<(IPoint, u32, u32)> = vec![([0, 0], 0, 0); 2 * ne];
-    for (e, &[u, v]) in e_ends.iter().enumerate() {
-        let d = e_dir[e];
-        adj[fill[u as usize] as usize] = (d, v, e as u32);
-        fill[u as usize] += 1;
-        adj[fill[v as usize] as usize] = ([-d[0], -d[1]], u, e as u32);
-        fill[v as usize] += 1;
+
+    /// Whether no edge meets vertex `v`.
+    fn isolated(&self, v: u32) -> bool {
+        self.deg[v as usize] == self.deg[v as usize + 1]
     }
-    for v in 0..nv {
-        adj[deg[v] as usize..deg[v + 1] as usize].sort_unstable_by(|x, y| cmp_angle(x.0, y.0));
-    }
-    // the first edge counter-clockwise after direction `from` (exclusive), wrapping
-    let ccw_next = |v: u32, from: IPoint| -> (IPoint, u32, u32) {
-        let l = &adj[deg[v as usize] as usize..deg[v as usize + 1] as usize];
+
+    /// The first edge counter-clockwise after direction `from` (exclusive), wrapping.
+    fn ccw_next(&self, v: u32, from: IPoint) -> (IPoint, u32, u32) {
+        let l = &self.adj[self.deg[v as usize] as usize..self.deg[v as usize + 1] as usize];
         let k = l.partition_point(|e| cmp_angle(e.0, from) != Ordering::Greater);
         if k < l.len() {
             l[k]
         } else {
             l[0]
         }
-    };
+    }
+}
 
-    // connected components (union-find over edges)
+/// The lowest (then leftmost) vertex of each connected component (union-find over edges),
+/// in increasing order.
+fn component_starts(verts: &Vertices, edges: &Edges, adjacency: &Adjacency) -> Vec<u32> {
+    let nv = verts.points.len();
     let mut parent: Vec<u32> = (0..nv as u32).collect();
     fn find(p: &mut [u32], mut x: u32) -> u32 {
         while p[x as usize] != x {
@@ -457,7 +522,7 @@ pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> 
         }
         x
     }
-    for e in &e_ends {
+    for e in &edges.ends {
         let (a, b) = (find(&mut parent, e[0]), find(&mut parent, e[1]));
         if a != b {
             parent[a.max(b) as usize] = a.min(b);
@@ -465,7 +530,7 @@ pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> 
     }
     let mut lowest: HashMap<u32, u32> = HashMap::new();
     for v in 0..nv as u32 {
-        if deg[v as usize] == deg[v as usize + 1] {
+        if adjacency.isolated(v) {
             continue;
         }
         let r = find(&mut parent, v);
@@ -476,63 +541,109 @@ pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> 
     }
     let mut starts: Vec<u32> = lowest.into_values().collect();
     starts.sort_unstable();
+    starts
+}
 
+/// The walk around the outer face from `start` (a component's lowest vertex, arrived at from
+/// below), as (vertex, edge leaving it), with its spikes (an edge walked there and straight
+/// back) removed; `None` if it does not close within `limit` steps.
+fn walk_outer_face(adjacency: &Adjacency, start: u32, limit: usize) -> Option<Vec<(u32, u32)>> {
+    let first = adjacency.ccw_next(start, [0, -1]);
+    let mut walk: Vec<(u32, u32)> = Vec::new(); // (vertex, edge leaving it)
+    let (mut cur, mut step) = (start, first);
+    loop {
+        walk.push((cur, step.2));
+        let (d, next, _) = step;
+        cur = next;
+        step = adjacency.ccw_next(cur, [-d[0], -d[1]]);
+        if cur == start && step.2 == first.2 && step.1 == first.1 {
+            break;
+        }
+        if walk.len() > limit {
+            return None;
+        }
+    }
+    // remove spikes (an edge walked there and straight back)
+    let mut out: Vec<(u32, u32)> = Vec::with_capacity(walk.len());
+    for h in walk {
+        if let Some(last) = out.last() {
+            if last.1 == h.1 {
+                out.pop();
+                continue;
+            }
+        }
+        out.push(h);
+    }
+    while out.len() >= 2 && out[0].1 == out[out.len() - 1].1 {
+        out.remove(0);
+        out.pop();
+    }
+    Some(out)
+}
+
+/// The cycle of a walk: its vertices' origins and positions, and each edge's input segments.
+fn cycle_of(
+    out: Vec<(u32, u32)>,
+    verts: &Vertices,
+    edges: &Edges,
+    unique: &UniqueSegments,
+) -> Cycle {
+    let mut cycle = Cycle {
+        vertices: Vec::with_capacity(out.len()),
+        points: Vec::with_capacity(out.len()),
+        offsets: Vec::with_capacity(out.len() + 1),
+        sources: Vec::new(),
+    };
+    for (v, e) in out {
+        cycle.vertices.push(verts.origins[v as usize]);
+        cycle.points.push(verts.points[v as usize].approx());
+        cycle.offsets.push(cycle.sources.len() as u32);
+        for &s in edges.segments(e) {
+            cycle.sources.extend_from_slice(unique.sources(s as usize));
+        }
+    }
+    cycle.offsets.push(cycle.sources.len() as u32);
+    cycle
+}
+
+/// Outer boundary of every connected component of the arrangement of `segments`, each walked
+/// counter-clockwise from its lowest vertex (components nested in another's holes included;
+/// the caller decides what to keep). Zero-length segments are ignored. End point `k` of
+/// segment `i` is [`Origin::End`]`(i, k == 1)`; crossings are [`Origin::Cross`].
+///
+/// Returns `None` if a coordinate is beyond [`COORD_LIMIT`] or a walk does not close (which
+/// exact predicates rule out; it guards against a logic error, not against input).
+pub(crate) fn outer_cycles(segments: &[(IPoint, IPoint)]) -> Option<Vec<Cycle>> {
+    if segments
+        .iter()
+        .any(|(a, b)| a.iter().chain(b.iter()).any(|c| c.abs() > COORD_LIMIT))
+    {
+        return None;
+    }
+    let unique = UniqueSegments::of(segments);
+    let ns = unique.segs.len();
+    if ns == 0 {
+        return Some(Vec::new());
+    }
+    let mut verts = Vertices {
+        ids: HashMap::with_capacity(ns * 2),
+        points: Vec::with_capacity(ns * 2),
+        origins: Vec::with_capacity(ns * 2),
+    };
+    let ends = end_vertices(segments, &unique, &mut verts);
+    let splits = split_points(&unique, &ends, &mut verts);
+    let edges = Edges::between(&unique.segs, &ends, &splits, &verts);
+    let adjacency = Adjacency::new(verts.points.len(), &edges);
+    let starts = component_starts(&verts, &edges, &adjacency);
+
+    let limit = 2 * edges.ends.len() + 4;
     let mut cycles = Vec::with_capacity(starts.len());
     for start in starts {
-        // arrive at the lowest vertex from below
-        let first = ccw_next(start, [0, -1]);
-        let mut walk: Vec<(u32, u32)> = Vec::new(); // (vertex, edge leaving it)
-        let (mut cur, mut step) = (start, first);
-        let limit = 2 * ne + 4;
-        loop {
-            walk.push((cur, step.2));
-            let (d, next, _) = step;
-            cur = next;
-            step = ccw_next(cur, [-d[0], -d[1]]);
-            if cur == start && step.2 == first.2 && step.1 == first.1 {
-                break;
-            }
-            if walk.len() > limit {
-                return None;
-            }
-        }
-        // remove spikes (an edge walked there and straight back)
-        let mut out: Vec<(u32, u32)> = Vec::with_capacity(walk.len());
-        for h in walk {
-            if let Some(last) = out.last() {
-                if last.1 == h.1 {
-                    out.pop();
-                    continue;
-                }
-            }
-            out.push(h);
-        }
-        while out.len() >= 2 && out[0].1 == out[out.len() - 1].1 {
-            out.remove(0);
-            out.pop();
-        }
+        let out = walk_outer_face(&adjacency, start, limit)?;
         if out.len() < 3 {
             continue;
         }
-        let mut cycle = Cycle {
-            vertices: Vec::with_capacity(out.len()),
-            points: Vec::with_capacity(out.len()),
-            offsets: Vec::with_capacity(out.len() + 1),
-            sources: Vec::new(),
-        };
-        for (v, e) in out {
-            cycle.vertices.push(verts.origins[v as usize]);
-            cycle.points.push(verts.points[v as usize].approx());
-            cycle.offsets.push(cycle.sources.len() as u32);
-            for &s in &e_seg[e_off[e as usize] as usize..e_off[e as usize + 1] as usize] {
-                let s = s as usize;
-                cycle.sources.extend_from_slice(
-                    &seg_src[seg_src_off[s] as usize..seg_src_off[s + 1] as usize],
-                );
-            }
-        }
-        cycle.offsets.push(cycle.sources.len() as u32);
-        cycles.push(cycle);
+        cycles.push(cycle_of(out, &verts, &edges, &unique));
     }
     Some(cycles)
 }
