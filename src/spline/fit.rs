@@ -206,27 +206,7 @@ const ADAPTIVE_ROUNDS: usize = 2;
 /// [`Error::Numerical`] if the normal equations are singular.
 pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
     let n = points.len();
-    let m = match options.control_points {
-        Some(m) => {
-            if m < 8 {
-                return Err(Error::param(
-                    "control_points",
-                    format!("must be at least 8, got {m}"),
-                ));
-            }
-            let most = (n / 2).max(8);
-            if m > most && options.smoothing.is_none() {
-                // with fewer than two points per knot span the least-squares system can be
-                // (nearly) singular: points near span midpoints leave an alternating mode free
-                return Err(Error::param(
-                    "control_points",
-                    format!("{m} control points for {n} distinct points: at most {most} (two points per knot span) without smoothing"),
-                ));
-            }
-            m
-        }
-        None => default_control_points(n),
-    };
+    let m = control_point_count(n, options)?;
     if let Some(s) = options.smoothing {
         if !(s.is_finite() && s >= 0.0) {
             return Err(Error::param(
@@ -259,83 +239,9 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
         options.parameter_correction.min(MAX_PARAMETER_CORRECTIONS)
     };
     let (spline, mut params, rms) = match options.smoothing.filter(|&s| s > 0.0) {
-        Some(target) => {
-            // Smallest roughness penalty whose fit (with its parameter correction) leaves the
-            // target RMS residual: bisection on a log scale (the residual grows with the
-            // penalty). Knots stay uniform: smoothing is for noisy points.
-            let plain = corrected_fit(points, chord.clone(), m, ridge, corrections)?;
-            if plain.2 >= target {
-                plain
-            } else {
-                let scale = n as f64 / m as f64 * (m as f64).powi(4) / 1e4;
-                // the penalty stays below 1e8 times the data term so the system stays definite
-                let top = (1e8 * n as f64 / m as f64 / scale).log10();
-                let (mut lo, mut hi) = (top - 24.0, top);
-                let at_top = corrected_fit(
-                    points,
-                    chord.clone(),
-                    m,
-                    scale * 10f64.powf(hi),
-                    corrections,
-                )?;
-                if at_top.2 <= target {
-                    at_top
-                } else {
-                    for _ in 0..30 {
-                        let mid = 0.5 * (lo + hi);
-                        let f = corrected_fit(
-                            points,
-                            chord.clone(),
-                            m,
-                            scale * 10f64.powf(mid),
-                            corrections,
-                        )?;
-                        if f.2 < target {
-                            lo = mid;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    corrected_fit(
-                        points,
-                        chord.clone(),
-                        m,
-                        scale * 10f64.powf(lo) + ridge,
-                        corrections,
-                    )?
-                }
-            }
-        }
+        Some(target) => smoothed_fit(points, chord, m, ridge, corrections, target)?,
         None if options.adaptive_knots && !sparse => {
-            // one solve on chord-length parameters, the points projected onto it
-            let uniform = PeriodicSpline::new(solve_ctrl(points, &chord, m, ridge)?)?;
-            let uniform_power = PowerSpans::new(&uniform);
-            let mut uniform_params = chord;
-            correct_params(&uniform_power, points, &mut uniform_params);
-            let uniform_rms = residual_rms(&uniform_power, points, &uniform_params);
-            let (mut spline, mut params) = (uniform.clone(), uniform_params.clone());
-            let mut power = uniform_power;
-            for _ in 0..ADAPTIVE_ROUNDS {
-                let map = knot_density_map(&spline);
-                for t in params.iter_mut() {
-                    *t = remap(&map, *t);
-                }
-                spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
-                power = PowerSpans::new(&spline);
-                correct_params(&power, points, &mut params);
-            }
-            for _ in 0..corrections {
-                spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
-                power = PowerSpans::new(&spline);
-                correct_params(&power, points, &mut params);
-            }
-            // keep uniform knots where adaptation does not pay (flat residuals, e.g. noise)
-            let rms = residual_rms(&power, points, &params);
-            if rms > uniform_rms {
-                (uniform, uniform_params, uniform_rms)
-            } else {
-                (spline, params, rms)
-            }
+            adaptive_fit(points, chord, m, ridge, corrections)?
         }
         None => corrected_fit(points, chord, m, ridge, corrections)?,
     };
@@ -346,6 +252,129 @@ pub fn fit_periodic(points: &[Vec2], options: &FitOptions) -> Result<Fit> {
         spline,
         params,
         rms,
+    })
+}
+
+/// The number of control points: `options.control_points` checked against the number of
+/// points `n`, or the default for `n`.
+fn control_point_count(n: usize, options: &FitOptions) -> Result<usize> {
+    Ok(match options.control_points {
+        Some(m) => {
+            if m < 8 {
+                return Err(Error::param(
+                    "control_points",
+                    format!("must be at least 8, got {m}"),
+                ));
+            }
+            let most = (n / 2).max(8);
+            if m > most && options.smoothing.is_none() {
+                // with fewer than two points per knot span the least-squares system can be
+                // (nearly) singular: points near span midpoints leave an alternating mode free
+                return Err(Error::param(
+                    "control_points",
+                    format!("{m} control points for {n} distinct points: at most {most} (two points per knot span) without smoothing"),
+                ));
+            }
+            m
+        }
+        None => default_control_points(n),
+    })
+}
+
+/// The fit with the smallest roughness penalty that leaves the `target` RMS residual.
+fn smoothed_fit(
+    points: &[Vec2],
+    chord: Vec<f64>,
+    m: usize,
+    ridge: f64,
+    corrections: usize,
+    target: f64,
+) -> Result<(PeriodicSpline, Vec<f64>, f64)> {
+    let n = points.len();
+    // Smallest roughness penalty whose fit (with its parameter correction) leaves the
+    // target RMS residual: bisection on a log scale (the residual grows with the
+    // penalty). Knots stay uniform: smoothing is for noisy points.
+    let plain = corrected_fit(points, chord.clone(), m, ridge, corrections)?;
+    Ok(if plain.2 >= target {
+        plain
+    } else {
+        let scale = n as f64 / m as f64 * (m as f64).powi(4) / 1e4;
+        // the penalty stays below 1e8 times the data term so the system stays definite
+        let top = (1e8 * n as f64 / m as f64 / scale).log10();
+        let (mut lo, mut hi) = (top - 24.0, top);
+        let at_top = corrected_fit(
+            points,
+            chord.clone(),
+            m,
+            scale * 10f64.powf(hi),
+            corrections,
+        )?;
+        if at_top.2 <= target {
+            at_top
+        } else {
+            for _ in 0..30 {
+                let mid = 0.5 * (lo + hi);
+                let f = corrected_fit(
+                    points,
+                    chord.clone(),
+                    m,
+                    scale * 10f64.powf(mid),
+                    corrections,
+                )?;
+                if f.2 < target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            corrected_fit(
+                points,
+                chord.clone(),
+                m,
+                scale * 10f64.powf(lo) + ridge,
+                corrections,
+            )?
+        }
+    })
+}
+
+/// Knots adapted to the curvature ([`ADAPTIVE_ROUNDS`] rounds, then the parameter
+/// corrections), or uniform knots where adaptation does not pay.
+fn adaptive_fit(
+    points: &[Vec2],
+    chord: Vec<f64>,
+    m: usize,
+    ridge: f64,
+    corrections: usize,
+) -> Result<(PeriodicSpline, Vec<f64>, f64)> {
+    // one solve on chord-length parameters, the points projected onto it
+    let uniform = PeriodicSpline::new(solve_ctrl(points, &chord, m, ridge)?)?;
+    let uniform_power = PowerSpans::new(&uniform);
+    let mut uniform_params = chord;
+    correct_params(&uniform_power, points, &mut uniform_params);
+    let uniform_rms = residual_rms(&uniform_power, points, &uniform_params);
+    let (mut spline, mut params) = (uniform.clone(), uniform_params.clone());
+    let mut power = uniform_power;
+    for _ in 0..ADAPTIVE_ROUNDS {
+        let map = knot_density_map(&spline);
+        for t in params.iter_mut() {
+            *t = remap(&map, *t);
+        }
+        spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
+        power = PowerSpans::new(&spline);
+        correct_params(&power, points, &mut params);
+    }
+    for _ in 0..corrections {
+        spline = PeriodicSpline::new(solve_ctrl(points, &params, m, ridge)?)?;
+        power = PowerSpans::new(&spline);
+        correct_params(&power, points, &mut params);
+    }
+    // keep uniform knots where adaptation does not pay (flat residuals, e.g. noise)
+    let rms = residual_rms(&power, points, &params);
+    Ok(if rms > uniform_rms {
+        (uniform, uniform_params, uniform_rms)
+    } else {
+        (spline, params, rms)
     })
 }
 
