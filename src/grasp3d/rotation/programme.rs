@@ -6,6 +6,7 @@ use crate::grasp3d::contacts::{Contacts3D, Vec3};
 use crate::grasp3d::matrices::{contact_rows, direction_rows, equality_from, Rows3};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::RowSVector;
 
 use super::options::*;
 use super::result::*;
@@ -136,45 +137,58 @@ impl RotationSolver {
     ) -> Result<RotationStep> {
         options.validate()?;
         let ell = options.weight_length.unwrap_or(contacts.delta());
-        let origin = match options.origin {
-            TwistOrigin::FrameOrigin => Vec3::zeros(),
-            TwistOrigin::GraspCentre => {
-                let c = contacts.center();
-                let p = contacts.points();
-                Vec3::new(c.x, c.y, (p[0].z + p[1].z + p[2].z) / 3.0)
-            }
-        };
-        let z = scaled(contact_rows(contacts, &origin), ell);
-        let zh = match options.closing {
-            Closing::Direction => scaled(direction_rows(contacts, &origin), ell),
-            Closing::Normal => {
-                let mut r = z;
-                let (n, d) = (contacts.normals(), contacts.directions());
-                for i in 0..3 {
-                    let c = n[i].dot(&d[i]);
-                    if c.is_nan() || c <= MIN_NORMAL_COSINE {
-                        return Err(Error::Contacts {
-                            reason: format!(
-                                "normal {i} does not face finger {i} (n · dir = {c:.3e}): the \
-                                 finger cannot follow the surface along its trail"
-                            ),
-                        });
-                    }
-                    for j in 0..6 {
-                        r[(i, j)] /= c;
-                    }
-                }
-                r
-            }
-        };
-        if !(z.iter().all(|v| v.is_finite()) && zh.iter().all(|v| v.is_finite())) {
-            return Err(Error::numerical(
-                "rotation_step",
-                "rows overflow: contacts too far from the origin for the weight length",
-            ));
-        }
-        let q_rows = equality_from(&zh);
+        let origin = twist_origin(contacts, options.origin);
+        let (z, zh) = programme_rows(contacts, &origin, ell, options.closing)?;
         let mean = (zh.row(0) + zh.row(1) + zh.row(2)) / 3.0;
+        let (n, basis) = self.load_reduced(&z, &zh, &mean);
+        let solver = self.prepared(n, &options.settings)?;
+        solver.solve();
+        let sol = &solver.solution;
+        let status = sol.status;
+        let solved = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved);
+        let mut x = [f64::NAN; 6];
+        if solved && sol.x.len() == n {
+            x = lifted(&sol.x, &basis);
+        }
+        let xv = nalgebra::SVector::<f64, 6>::from_column_slice(&x);
+        let speeds = zh * xv;
+        let normal_speeds = z * xv;
+        let rate = if solved {
+            (mean * xv)[0].max(0.0)
+        } else {
+            f64::NAN
+        };
+        let named = step_status(status, rate, &x, options.stationary_rate);
+        let twist = [x[0], x[1], x[2], x[3] / ell, x[4] / ell, x[5] / ell];
+        let wxy = x[3].hypot(x[4]);
+        let axis = if named == RotationStatus::Optimal && wxy > options.stationary_rate {
+            Some([x[3] / wxy, x[4] / wxy, 0.0])
+        } else {
+            None
+        };
+        Ok(RotationStep {
+            rate,
+            twist,
+            axis,
+            status: named,
+            solver_status: solver_status_name(status),
+            iterations: sol.iterations,
+            weight_length: ell,
+            origin: [origin.x, origin.y, origin.z],
+            speeds: [speeds[0], speeds[1], speeds[2]],
+            normal_speeds: [normal_speeds[0], normal_speeds[1], normal_speeds[2]],
+        })
+    }
+
+    /// Eliminates the equalities of `zh` and writes the reduced programme's `A` values and
+    /// `q` for clarabel; returns the number of variables and the null-space basis.
+    fn load_reduced(
+        &mut self,
+        z: &Rows3,
+        zh: &Rows3,
+        mean: &RowSVector<f64, 6>,
+    ) -> (usize, [[f64; 5]; 5]) {
+        let q_rows = equality_from(zh);
         // The equalities are eliminated exactly: x = B y with B an orthonormal basis of their
         // null space, so ‖x‖ = ‖y‖ and the ball stays a ball. clarabel then sees n = 3
         // variables (4 or 5 if the equality rows are dependent), four non-negative rows and a
@@ -200,55 +214,7 @@ impl RotationSolver {
             self.a_values.push(-1.0);
             self.q.push(-cj);
         }
-        let solver = self.prepared(n, &options.settings)?;
-        solver.solve();
-        let sol = &solver.solution;
-        let status = sol.status;
-        let solved = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved);
-        let mut x = [f64::NAN; 6];
-        if solved && sol.x.len() == n {
-            x = [0.0; 6];
-            for (j, yj) in sol.x.iter().enumerate() {
-                for (k, &col) in KEPT.iter().enumerate() {
-                    x[col] += basis[j][k] * yj;
-                }
-            }
-        }
-        let xv = nalgebra::SVector::<f64, 6>::from_column_slice(&x);
-        let speeds = zh * xv;
-        let normal_speeds = z * xv;
-        let rate = if solved {
-            (mean * xv)[0].max(0.0)
-        } else {
-            f64::NAN
-        };
-        let mut named = RotationStatus::from_solver(status, rate, options.stationary_rate);
-        // A positive optimum of a linear objective over the unit ball lies on the sphere; an
-        // interior-point answer well inside it means the optimum is zero and `rate` is the
-        // solver's tolerance showing through (seen at rates of ~1e-7 with |x| ~ 5e-7).
-        let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if named == RotationStatus::Optimal && norm < 0.5 {
-            named = RotationStatus::Stationary;
-        }
-        let twist = [x[0], x[1], x[2], x[3] / ell, x[4] / ell, x[5] / ell];
-        let wxy = x[3].hypot(x[4]);
-        let axis = if named == RotationStatus::Optimal && wxy > options.stationary_rate {
-            Some([x[3] / wxy, x[4] / wxy, 0.0])
-        } else {
-            None
-        };
-        Ok(RotationStep {
-            rate,
-            twist,
-            axis,
-            status: named,
-            solver_status: solver_status_name(status),
-            iterations: sol.iterations,
-            weight_length: ell,
-            origin: [origin.x, origin.y, origin.z],
-            speeds: [speeds[0], speeds[1], speeds[2]],
-            normal_speeds: [normal_speeds[0], normal_speeds[1], normal_speeds[2]],
-        })
+        (n, basis)
     }
 
     /// The clarabel solver holding the current values: built on first use or when the
@@ -285,6 +251,91 @@ impl RotationSolver {
             .map_err(|e| Error::numerical("clarabel", e.to_string()))?;
         self.solver = Some((solver, n, *settings));
         Ok(())
+    }
+}
+
+/// The point the twist is taken about.
+fn twist_origin(contacts: &Contacts3D, origin: TwistOrigin) -> Vec3 {
+    match origin {
+        TwistOrigin::FrameOrigin => Vec3::zeros(),
+        TwistOrigin::GraspCentre => {
+            let c = contacts.center();
+            let p = contacts.points();
+            Vec3::new(c.x, c.y, (p[0].z + p[1].z + p[2].z) / 3.0)
+        }
+    }
+}
+
+/// The scaled non-penetration rows `Z` and closing rows `Ẑ` of the programme.
+///
+/// # Errors
+/// [`Error::Contacts`] for [`Closing::Normal`](super::Closing::Normal) when a normal does not
+/// face its finger, [`Error::Numerical`] when the rows overflow.
+fn programme_rows(
+    contacts: &Contacts3D,
+    origin: &Vec3,
+    ell: f64,
+    closing: Closing,
+) -> Result<(Rows3, Rows3)> {
+    let z = scaled(contact_rows(contacts, origin), ell);
+    let zh = match closing {
+        Closing::Direction => scaled(direction_rows(contacts, origin), ell),
+        Closing::Normal => {
+            let mut r = z;
+            let (n, d) = (contacts.normals(), contacts.directions());
+            for i in 0..3 {
+                let c = n[i].dot(&d[i]);
+                if c.is_nan() || c <= MIN_NORMAL_COSINE {
+                    return Err(Error::Contacts {
+                        reason: format!(
+                            "normal {i} does not face finger {i} (n · dir = {c:.3e}): the \
+                             finger cannot follow the surface along its trail"
+                        ),
+                    });
+                }
+                for j in 0..6 {
+                    r[(i, j)] /= c;
+                }
+            }
+            r
+        }
+    };
+    if !(z.iter().all(|v| v.is_finite()) && zh.iter().all(|v| v.is_finite())) {
+        return Err(Error::numerical(
+            "rotation_step",
+            "rows overflow: contacts too far from the origin for the weight length",
+        ));
+    }
+    Ok((z, zh))
+}
+
+/// The scaled twist `x = B y` from the reduced solution `y` (`v_z` stays 0).
+fn lifted(y: &[f64], basis: &[[f64; 5]; 5]) -> [f64; 6] {
+    let mut x = [0.0; 6];
+    for (j, yj) in y.iter().enumerate() {
+        for (k, &col) in KEPT.iter().enumerate() {
+            x[col] += basis[j][k] * yj;
+        }
+    }
+    x
+}
+
+/// The step's status from the solver's, the rate and the scaled twist `x`.
+fn step_status(
+    status: SolverStatus,
+    rate: f64,
+    x: &[f64; 6],
+    stationary_rate: f64,
+) -> RotationStatus {
+    let named = RotationStatus::from_solver(status, rate, stationary_rate);
+    // A positive optimum of a linear objective over the unit ball lies on the sphere; an
+    // interior-point answer well inside it means the optimum is zero and `rate` is the
+    // solver's tolerance showing through (seen at rates of ~1e-7 with |x| ~ 5e-7).
+    let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if named == RotationStatus::Optimal && norm < 0.5 {
+        RotationStatus::Stationary
+    } else {
+        named
     }
 }
 
