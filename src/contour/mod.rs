@@ -19,6 +19,10 @@ use crate::spline::PeriodicSpline;
 
 pub use fit_ladder::{DENSE_SAMPLES, MIN_POINTS, RELATIVE_RESOLUTION, SMOOTHING_LADDER};
 
+/// Most points [`Contour::try_sample`] gives (a bound on the work and memory one call asks
+/// for).
+pub const MAX_SAMPLES: usize = 10_000_000;
+
 /// A closed, counter-clockwise, simple contour represented by a periodic cubic B-spline.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(
@@ -274,6 +278,24 @@ impl Contour {
         (0..n).map(|k| self.point(k as f64 / n as f64)).collect()
     }
 
+    /// [`Contour::sample`] for a count given from outside (any integer type): `n` must be
+    /// in `1..=`[`MAX_SAMPLES`].
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] for `n` outside `1..=`[`MAX_SAMPLES`].
+    pub fn try_sample<N>(&self, n: N) -> Result<Vec<Vec2>>
+    where
+        N: TryInto<usize> + Copy + std::fmt::Display,
+    {
+        match n.try_into() {
+            Ok(k) if (1..=MAX_SAMPLES).contains(&k) => Ok(self.sample(k)),
+            _ => Err(Error::param(
+                "n",
+                format!("must be between 1 and {MAX_SAMPLES}, got {n}"),
+            )),
+        }
+    }
+
     /// Parameter of the point of the contour nearest to `p`, searched among `samples`
     /// equally spaced parameters and refined by Newton's method.
     pub fn closest_param(&self, p: Vec2, samples: usize) -> f64 {
@@ -333,6 +355,24 @@ mod tests {
             assert!(c.normal(x).dot(&(-c.point(x))) > 0.0);
             assert!(c.curvature(x) > 0.0);
         }
+    }
+
+    #[test]
+    fn try_sample_caps_the_count() {
+        let c = Contour::from_points(&ellipse(100, 2.0, 1.0), &FitOptions::default()).unwrap();
+        assert_eq!(c.try_sample(8usize).unwrap(), c.sample(8));
+        for e in [
+            c.try_sample(0usize).unwrap_err(),
+            c.try_sample(-1i64).unwrap_err(),
+            c.try_sample(MAX_SAMPLES + 1).unwrap_err(),
+        ] {
+            assert!(matches!(e, Error::Parameter { ref name, .. } if name == "n"));
+        }
+        let msg = c.try_sample(-1i64).unwrap_err().to_string();
+        assert!(
+            msg.ends_with("n: must be between 1 and 10000000, got -1"),
+            "{msg}"
+        );
     }
 
     #[test]

@@ -494,12 +494,7 @@ impl PyContour {
     /// >>> contour.sample(8).shape
     /// (8, 2)
     fn sample<'py>(&self, py: Python<'py>, n: i64) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        if !(1..=10_000_000).contains(&n) {
-            return Err(input_error(format!(
-                "n: must be between 1 and 10000000, got {n}"
-            )));
-        }
-        Ok(vec2_array(py, &self.inner.sample(n as usize)))
+        Ok(vec2_array(py, &self.inner.try_sample(n)?))
     }
 
     /// Perimeter, in plane units.
