@@ -430,7 +430,7 @@ fn planning_a_frame_plans_every_object_even_when_one_is_bad() {
     // an object whose outline could not be fitted carries its error into the plan
     f.objects[1].contour = Err(Error::ZeroArea);
     let g = Gripper::new(60.0, 5.0, 2.0).unwrap();
-    let plans = graspar_rs::plan_frame(&f, &g, &PlanOptions::default());
+    let plans = graspar_rs::plan_frame(&f, &g, &PlanOptions::default()).unwrap();
     assert_eq!(plans.len(), 3);
     assert_eq!(plans[1], Err(Error::ZeroArea));
     for k in [0, 2] {

@@ -8,7 +8,7 @@ use super::tangent_lines::concurrency;
 use super::triangle::{canonical_shift, theta_of, wrap_pi, THETA_PERIOD};
 use super::{Grasp2D, GraspKind, Landscape, Plan2D, PlanOptions};
 use crate::contour::Contour;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::geometry::Vec2;
 use crate::gripper::Gripper;
 use std::borrow::Cow;
@@ -544,34 +544,15 @@ pub fn plan_2d(contour: &Contour, gripper: &Gripper) -> Result<Plan2D> {
 /// by the translational-escape test and ranks the bottoms (see [`Plan2D::grasps`]).
 ///
 /// # Errors
-/// [`Error::Parameter`] for bad options; [`Error::IterationLimit`] when tracing hits its
-/// step cap; [`Error::Numerical`] if the continuation stalls; fit errors from the offset
-/// contour when the finger radius is positive.
+/// [`Error::Parameter`] for bad options ([`PlanOptions::validate`]); [`Error::IterationLimit`]
+/// when tracing hits its step cap; [`Error::Numerical`] if the continuation stalls; fit errors
+/// from the offset contour when the finger radius is positive.
+///
+/// [`Error::Parameter`]: crate::Error::Parameter
+/// [`Error::IterationLimit`]: crate::Error::IterationLimit
+/// [`Error::Numerical`]: crate::Error::Numerical
 pub fn plan_2d_with(contour: &Contour, gripper: &Gripper, options: &PlanOptions) -> Result<Plan2D> {
-    if !(options.min_depth.is_finite() && options.min_depth >= 0.0) {
-        return Err(Error::param(
-            "min_depth",
-            format!("must be finite and >= 0, got {}", options.min_depth),
-        ));
-    }
-    if !(options.turn_per_plane.is_finite() && options.turn_per_plane >= 0.0) {
-        return Err(Error::param(
-            "turn_per_plane",
-            format!("must be finite and >= 0, got {}", options.turn_per_plane),
-        ));
-    }
-    if options.seed_planes < 4 {
-        return Err(Error::param(
-            "seed_planes",
-            format!("must be at least 4, got {}", options.seed_planes),
-        ));
-    }
-    if !(options.flat_tolerance.is_finite() && options.flat_tolerance >= 0.0) {
-        return Err(Error::param(
-            "flat_tolerance",
-            format!("must be finite and >= 0, got {}", options.flat_tolerance),
-        ));
-    }
+    options.validate()?;
     let frame = Frame::new(contour, gripper)?;
     let delta_tolerance = (options.flat_tolerance * frame.size).max(2.0 * contour.fit_rms());
     let flat = delta_tolerance / frame.size;

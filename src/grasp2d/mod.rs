@@ -17,6 +17,7 @@ pub use landscape::{plan_2d, plan_2d_with};
 pub use tangent_lines::{concurrency, min_triangle_on_lines, LineTriangle};
 pub use triangle::{finger_positions, FINGER_ANGLES, THETA_PERIOD, THETA_WRAP_TOL};
 
+use crate::error::{Error, Result};
 use crate::geometry::Vec2;
 
 /// Class of a bowl bottom.
@@ -199,5 +200,40 @@ impl Default for PlanOptions {
             max_steps: 2_000_000,
             flat_tolerance: DEFAULT_FLAT_TOLERANCE,
         }
+    }
+}
+
+impl PlanOptions {
+    /// Checks the options (the planners do it first).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] for a negative or non-finite `min_depth`, `turn_per_plane` or
+    /// `flat_tolerance`, or fewer than 4 `seed_planes`.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.min_depth.is_finite() && self.min_depth >= 0.0) {
+            return Err(Error::param(
+                "min_depth",
+                format!("must be finite and >= 0, got {}", self.min_depth),
+            ));
+        }
+        if !(self.turn_per_plane.is_finite() && self.turn_per_plane >= 0.0) {
+            return Err(Error::param(
+                "turn_per_plane",
+                format!("must be finite and >= 0, got {}", self.turn_per_plane),
+            ));
+        }
+        if self.seed_planes < 4 {
+            return Err(Error::param(
+                "seed_planes",
+                format!("must be at least 4, got {}", self.seed_planes),
+            ));
+        }
+        if !(self.flat_tolerance.is_finite() && self.flat_tolerance >= 0.0) {
+            return Err(Error::param(
+                "flat_tolerance",
+                format!("must be finite and >= 0, got {}", self.flat_tolerance),
+            ));
+        }
+        Ok(())
     }
 }

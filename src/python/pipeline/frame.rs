@@ -2,7 +2,6 @@
 
 use crate::grasp2d::PlanOptions;
 use crate::python::convert::detach;
-use crate::python::errors::input_error;
 use crate::python::grasp2d::PyPlan2D;
 use crate::python::gripper::PyGripper;
 use crate::python::state::{self, In, Out};
@@ -223,15 +222,8 @@ pub(crate) fn plan_frame(
         min_depth,
         ..PlanOptions::default()
     };
-    if !(min_depth.is_finite() && min_depth >= 0.0) {
-        return Err(input_error(format!(
-            "min_depth: must be finite and >= 0, got {min_depth}"
-        )));
-    }
     let g = &gripper.inner;
-    let results = detach(py, || {
-        Ok(crate::pipeline::plan_frame(&frame.inner, g, &opts))
-    })?;
+    let results = detach(py, || crate::pipeline::plan_frame(&frame.inner, g, &opts))?;
     let mut plans = Vec::with_capacity(results.len());
     let mut errors = Vec::with_capacity(results.len());
     for r in results {
