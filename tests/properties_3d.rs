@@ -62,11 +62,15 @@ fn project(m: &Mesh, r: &Matrix3<f64>) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Whether two closed segments properly cross (interiors meet at one point).
+/// Whether two closed segments properly cross (interiors meet at one point). Every end point
+/// must lie off the other segment's line by more than rounding: two pieces of one line (an
+/// outline runs along an edge, leaves it round a vertex poking out and comes back to it)
+/// have orientations of ±1e-17 whose signs mean nothing.
 fn proper_cross(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
     let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).perp(&(r - p));
     let (d1, d2, d3, d4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
-    d1 * d2 < 0.0 && d3 * d4 < 0.0
+    let off = 1e-12 * (b - a).norm() * (d - c).norm();
+    d1 * d2 < 0.0 && d3 * d4 < 0.0 && [d1, d2, d3, d4].iter().all(|x| x.abs() > off)
 }
 
 proptest! {
