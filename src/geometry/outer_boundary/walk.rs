@@ -1076,19 +1076,7 @@ impl<'a> Walker<'a> {
         let mut car: Option<Carrier> = None;
         let mut first_dir: Option<IPoint> = None;
         loop {
-            // the sharpest right turn; ties (collinear segments) keep the current carrier
-            let mut pick: Option<Exit> = None;
-            for &x in &exits {
-                pick = match pick {
-                    None => Some(x),
-                    Some(p) => match cmp_turn(back, x.dir, p.dir) {
-                        Ordering::Less => Some(x),
-                        Ordering::Equal if car.is_some_and(|c| c.seg == x.seg) => Some(x),
-                        _ => Some(p),
-                    },
-                };
-            }
-            let x = pick?;
+            let x = sharpest_right(&exits, back, car)?;
             match first_dir {
                 None => first_dir = Some(x.dir),
                 Some(f) => {
@@ -1101,24 +1089,7 @@ impl<'a> Walker<'a> {
                 return None;
             }
             let (a, b) = self.oriented(x.seg, x.forward);
-            let t = if let Some(p) = int_at {
-                let (n, d) = param_on(a, b, p);
-                Param::new(n, d)
-            } else {
-                let c = car?;
-                if c.seg == x.seg {
-                    if c.forward == x.forward {
-                        c.t
-                    } else {
-                        Param::new(c.t.d - c.t.n, c.t.d)
-                    }
-                } else {
-                    // the vertex is where the new segment meets the carrier's line
-                    let oa = orient(c.a, c.b, a);
-                    let ob = orient(c.a, c.b, b);
-                    Param::new(oa, oa - ob)
-                }
-            };
+            let t = vertex_param(int_at, car, x, a, b)?;
             let next = Carrier {
                 seg: x.seg,
                 forward: x.forward,
@@ -1127,20 +1098,7 @@ impl<'a> Walker<'a> {
                 t,
             };
             if let Origin::Cross(_, _) = origin {
-                // a crossing of the carrier and a segment through it that is not collinear
-                origin = match car {
-                    Some(c) => {
-                        let other = exits
-                            .iter()
-                            .find(|e| {
-                                let (p, q) = self.segs.get(e.seg);
-                                orient(c.a, c.b, p) != 0 || orient(c.a, c.b, q) != 0
-                            })
-                            .map(|e| e.seg)?;
-                        Origin::Cross(c.seg, other)
-                    }
-                    None => return None,
-                };
+                origin = self.crossing_origin(car, &exits)?;
             }
             let lo = sources.len() as u32;
             let e = self.next_event(&next, &mut sources);
@@ -1160,50 +1118,122 @@ impl<'a> Walker<'a> {
                 visited.push(p);
             }
         }
-        // remove spikes (an edge walked there and straight back): stack over the walk
-        let mut out: Vec<Step> = Vec::with_capacity(steps.len());
-        for s in steps {
-            if out.len() >= 2 && out[out.len() - 2].at.same(&s.at) {
-                out.pop();
-                if let Some(top) = out.last_mut() {
-                    top.lo = s.lo;
-                    top.hi = s.hi;
-                }
-                continue;
-            }
-            out.push(s);
+        let (out, first) = without_spikes(steps);
+        Some(cycle_of_steps(&out[first..], &sources))
+    }
+
+    /// The origin of a vertex that is a crossing: the carrier and the first exit whose
+    /// segment is not collinear with it (`None` without a carrier or such an exit).
+    fn crossing_origin(&self, car: Option<Carrier>, exits: &[Exit]) -> Option<Origin> {
+        let c = car?;
+        let other = exits
+            .iter()
+            .find(|e| {
+                let (p, q) = self.segs.get(e.seg);
+                orient(c.a, c.b, p) != 0 || orient(c.a, c.b, q) != 0
+            })
+            .map(|e| e.seg)?;
+        Some(Origin::Cross(c.seg, other))
+    }
+}
+
+/// The exit making the sharpest right turn after arriving along `back`; ties (collinear
+/// segments) keep the current carrier.
+fn sharpest_right(exits: &[Exit], back: IPoint, car: Option<Carrier>) -> Option<Exit> {
+    let mut pick: Option<Exit> = None;
+    for &x in exits {
+        pick = match pick {
+            None => Some(x),
+            Some(p) => match cmp_turn(back, x.dir, p.dir) {
+                Ordering::Less => Some(x),
+                Ordering::Equal if car.is_some_and(|c| c.seg == x.seg) => Some(x),
+                _ => Some(p),
+            },
+        };
+    }
+    pick
+}
+
+/// The parameter of the current vertex on exit `x` (oriented `a` → `b`): from the integer
+/// point `int_at` when the vertex is one, else from the carrier (the same segment, either
+/// way, or where `x` meets the carrier's line).
+fn vertex_param(
+    int_at: Option<IPoint>,
+    car: Option<Carrier>,
+    x: Exit,
+    a: IPoint,
+    b: IPoint,
+) -> Option<Param> {
+    if let Some(p) = int_at {
+        let (n, d) = param_on(a, b, p);
+        return Some(Param::new(n, d));
+    }
+    let c = car?;
+    Some(if c.seg == x.seg {
+        if c.forward == x.forward {
+            c.t
+        } else {
+            Param::new(c.t.d - c.t.n, c.t.d)
         }
-        let mut first = 0;
-        while out.len() - first >= 3 && out[out.len() - 1].at.same(&out[first + 1].at) {
-            first += 1;
+    } else {
+        // the vertex is where the new segment meets the carrier's line
+        let oa = orient(c.a, c.b, a);
+        let ob = orient(c.a, c.b, b);
+        Param::new(oa, oa - ob)
+    })
+}
+
+/// The walk's steps with spikes removed (an edge walked there and straight back, by a stack
+/// over the walk), and the index of the first step of the closed cycle (spikes across the
+/// walk's start are trimmed from both ends).
+fn without_spikes(steps: Vec<Step>) -> (Vec<Step>, usize) {
+    let mut out: Vec<Step> = Vec::with_capacity(steps.len());
+    for s in steps {
+        if out.len() >= 2 && out[out.len() - 2].at.same(&s.at) {
             out.pop();
+            if let Some(top) = out.last_mut() {
+                top.lo = s.lo;
+                top.hi = s.hi;
+            }
+            continue;
         }
-        let out = &out[first..];
-        if out.len() < 3 {
-            return Some(Cycle {
-                vertices: Vec::new(),
-                points: Vec::new(),
-                offsets: vec![0],
-                sources: Vec::new(),
-            });
-        }
-        let mut cycle = Cycle {
-            vertices: Vec::with_capacity(out.len()),
-            points: Vec::with_capacity(out.len()),
-            offsets: Vec::with_capacity(out.len() + 1),
+        out.push(s);
+    }
+    let mut first = 0;
+    while out.len() - first >= 3 && out[out.len() - 1].at.same(&out[first + 1].at) {
+        first += 1;
+        out.pop();
+    }
+    (out, first)
+}
+
+/// The cycle of the steps `out` (empty when fewer than three remain), each edge with its
+/// input segments from `sources`.
+fn cycle_of_steps(out: &[Step], sources: &[u32]) -> Cycle {
+    if out.len() < 3 {
+        return Cycle {
+            vertices: Vec::new(),
+            points: Vec::new(),
+            offsets: vec![0],
             sources: Vec::new(),
         };
-        for s in out {
-            cycle.vertices.push(s.origin);
-            cycle.points.push(s.approx);
-            cycle.offsets.push(cycle.sources.len() as u32);
-            cycle
-                .sources
-                .extend_from_slice(&sources[s.lo as usize..s.hi as usize]);
-        }
-        cycle.offsets.push(cycle.sources.len() as u32);
-        Some(cycle)
     }
+    let mut cycle = Cycle {
+        vertices: Vec::with_capacity(out.len()),
+        points: Vec::with_capacity(out.len()),
+        offsets: Vec::with_capacity(out.len() + 1),
+        sources: Vec::new(),
+    };
+    for s in out {
+        cycle.vertices.push(s.origin);
+        cycle.points.push(s.approx);
+        cycle.offsets.push(cycle.sources.len() as u32);
+        cycle
+            .sources
+            .extend_from_slice(&sources[s.lo as usize..s.hi as usize]);
+    }
+    cycle.offsets.push(cycle.sources.len() as u32);
+    cycle
 }
 
 /// The outer boundaries walked from each of `starts` (lowest-then-leftmost points of parts
