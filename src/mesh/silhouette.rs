@@ -27,6 +27,7 @@
 use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
+use crate::geometry::outer_boundary::crossing;
 use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
 use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout, Segments};
 use crate::geometry::polygon::signed_area;
@@ -235,20 +236,6 @@ fn orient_sign(a: [i64; 2], b: [i64; 2], c: [i64; 2]) -> i8 {
     let d = (b[0] - a[0]) as i128 * (c[1] - a[1]) as i128
         - (b[1] - a[1]) as i128 * (c[0] - a[0]) as i128;
     d.signum() as i8
-}
-
-/// Crossing of segments `p0 p1` and `q0 q1` (which the exact arrangement found to cross),
-/// from unrounded coordinates; the parameter is clamped to the segment.
-fn crossing(p0: Vec2, p1: Vec2, q0: Vec2, q1: Vec2) -> Vec2 {
-    let r = p1 - p0;
-    let s = q1 - q0;
-    let den = r.x * s.y - r.y * s.x;
-    if den == 0.0 {
-        return p0;
-    }
-    let w = q0 - p0;
-    let t = ((w.x * s.y - w.y * s.x) / den).clamp(0.0, 1.0);
-    p0 + r * t
 }
 
 fn inside(poly: &[Vec2], p: Vec2) -> bool {

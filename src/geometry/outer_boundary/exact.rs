@@ -8,7 +8,8 @@
 //! gives a consistent planar graph and the walk around its outer face cannot lose its way.
 //! Floating-point versions of these predicates can disagree with each other near
 //! degeneracies, and the walk then leaves the outer face; that is why this is written by hand
-//! rather than built on the floating-point [`super::float`] walk.
+//! and floating-point segments are put on its grid ([`super::points`]) rather than walked in
+//! floating point.
 //!
 //! Coordinates must satisfy `|x|, |y| ≤ 2^40`. Then orientations fit in `i128`, crossing
 //! points are fractions with `i128` numerators and denominators, and comparisons of such

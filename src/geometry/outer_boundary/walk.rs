@@ -381,7 +381,6 @@ impl Layout {
     }
 
     /// The layout of `segs`, from their bounding box and lengths.
-    #[cfg(test)]
     pub(crate) fn of(segs: Segments) -> Option<Self> {
         let all = (0..segs.len() as u32).map(|u| segs.get(u));
         let (mut lo, mut hi) = if segs.is_empty() {
