@@ -14,6 +14,7 @@ DEFAULT_MIN_DEPTH: float
 DEFAULT_FLAT_TOLERANCE: float
 # keep in step with the names the module adds (pyo3 builds __all__ from them)
 __all__ = [
+    "as_mesh",
     "ComputationError",
     "ContactError",
     "Contacts3D",
@@ -3295,6 +3296,44 @@ class Silhouette:
     def __reduce__(self) -> Tuple[object, Tuple[Dict[str, object]]]: ...
     def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
+
+def as_mesh(obj: Union[Mesh, _MeshLike]) -> Mesh:
+    """The mesh ``obj`` as a :class:`graspar_rs.Mesh`.
+
+    Parameters
+    ----------
+    obj : Mesh or mesh-like
+        A :class:`graspar_rs.Mesh` (returned as it is), or any object with ``vertices``
+        (V, 3) and ``faces`` (F, 3) attributes, such as a ``trimesh.Trimesh``; coordinates in
+        the caller's units.
+
+    Returns
+    -------
+    Mesh
+        The same triangles, validated (degenerate and duplicate triangles dropped and
+        counted as by ``Mesh(vertices, faces)``).
+
+    Raises
+    ------
+    TypeError
+        ``obj`` has no ``vertices`` or ``faces``.
+    InvalidInputError
+        They are not real arrays of shapes (V, 3) and (F, 3) (the message names
+        ``mesh.vertices`` or ``mesh.faces``).
+    MeshError
+        They are not a valid mesh.
+
+    Examples
+    --------
+    >>> import numpy as np, graspar_rs as gr
+    >>> class Tetra:  # any object with vertices and faces, e.g. a trimesh.Trimesh
+    ...     vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    ...     faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> m = gr.as_mesh(Tetra())
+    >>> m.is_closed, round(m.volume, 6)
+    (True, 0.166667)
+    """
+    ...
 
 def silhouette(mesh: Union[Mesh, _MeshLike], rotation: _ArrayLike) -> Silhouette:
     """The exact orthographic silhouette of ``mesh`` seen along Z_g.

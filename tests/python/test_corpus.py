@@ -18,7 +18,7 @@ import graspar_rs as gr
 from oracles import largest_gap, polygon_area
 
 # The corpus may grow, never shrink: raise this when adding cases.
-CORPUS_CASES = 385
+CORPUS_CASES = 391
 
 CASES = []
 
@@ -804,6 +804,18 @@ case("silhouette single triangle edge-on", gr.MeshError)(
     lambda: gr.silhouette(gr.Mesh(np.array([[0, 0, 0], [1, 0, 0], [0, 0, 1.0]]), np.array([[0, 1, 2]])), I3)
 )
 case("silhouette single triangle", Valid(lambda s: s.area == pytest.approx(0.5)))(lambda: gr.silhouette(gr.Mesh(V, F[:1]), I3))
+case("as_mesh of a Mesh is that Mesh", Valid(lambda m: m is CUBE))(lambda: gr.as_mesh(CUBE))
+case("as_mesh of vertices and faces", Valid(lambda m: m.faces.shape == CUBE.faces.shape))(
+    lambda: gr.as_mesh(type("Like", (), {"vertices": np.asarray(CUBE.vertices), "faces": np.asarray(CUBE.faces)})())
+)
+case("as_mesh of an object without vertices", TypeError)(lambda: gr.as_mesh(object()))
+case("as_mesh vertices None", gr.InvalidInputError)(lambda: gr.as_mesh(type("Like", (), {"vertices": None, "faces": None})()))
+case("as_mesh vertices of 2 columns", gr.InvalidInputError)(
+    lambda: gr.as_mesh(type("Like", (), {"vertices": np.zeros((4, 2)), "faces": np.zeros((1, 3), int)})())
+)
+case("as_mesh face index out of range", gr.MeshError)(
+    lambda: gr.as_mesh(type("Like", (), {"vertices": np.asarray(V), "faces": np.array([[0, 1, 99]])})())
+)
 case("silhouette open mesh", Valid(lambda s: s.area == pytest.approx(0.5)))(lambda: gr.silhouette(gr.Mesh(V, F[1:]), I3))
 case("silhouette duplicate faces", Valid(lambda s: s.area == pytest.approx(0.5)))(lambda: gr.silhouette(gr.Mesh(V, np.r_[F, F, F]), I3))
 case("silhouette tetra 1e12", Valid(lambda s: s.area == pytest.approx(0.5e24, rel=1e-9)))(lambda: gr.silhouette(gr.Mesh(*tetra(1e12)), I3))

@@ -713,6 +713,11 @@ pub(crate) fn mesh_arg<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>) -> PyResul
     if let Ok(m) = obj.cast::<PyMesh>() {
         return Ok(MeshArg::Ours(m.borrow()));
     }
+    Ok(MeshArg::Built(Box::new(mesh_like(py, obj)?)))
+}
+
+/// A mesh built from the ``vertices`` and ``faces`` of an object that is not a [`PyMesh`].
+fn mesh_like(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Mesh> {
     let (Ok(v), Ok(f)) = (obj.getattr("vertices"), obj.getattr("faces")) else {
         return Err(PyTypeError::new_err(format!(
             "mesh: expected a graspar_rs.Mesh or an object with vertices (V, 3) and faces (F, 3) \
@@ -722,9 +727,55 @@ pub(crate) fn mesh_arg<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>) -> PyResul
     };
     let v = rows::<3>(&v, "mesh.vertices")?;
     let f = int_rows3(&f, "mesh.faces")?;
-    Ok(MeshArg::Built(Box::new(detach(py, || {
-        Mesh::from_signed(v, &f)
-    })?)))
+    detach(py, || Mesh::from_signed(v, &f))
+}
+
+/// The mesh ``obj`` as a :class:`graspar_rs.Mesh`.
+///
+/// Parameters
+/// ----------
+/// obj : Mesh or mesh-like
+///     A :class:`graspar_rs.Mesh` (returned as it is), or any object with ``vertices``
+///     (V, 3) and ``faces`` (F, 3) attributes, such as a ``trimesh.Trimesh``; coordinates in
+///     the caller's units.
+///
+/// Returns
+/// -------
+/// Mesh
+///     The same triangles, validated (degenerate and duplicate triangles dropped and
+///     counted as by ``Mesh(vertices, faces)``).
+///
+/// Raises
+/// ------
+/// TypeError
+///     ``obj`` has no ``vertices`` or ``faces``.
+/// InvalidInputError
+///     They are not real arrays of shapes (V, 3) and (F, 3) (the message names
+///     ``mesh.vertices`` or ``mesh.faces``).
+/// MeshError
+///     They are not a valid mesh.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np, graspar_rs as gr
+/// >>> class Tetra:  # any object with vertices and faces, e.g. a trimesh.Trimesh
+/// ...     vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+/// ...     faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+/// >>> m = gr.as_mesh(Tetra())
+/// >>> m.is_closed, round(m.volume, 6)
+/// (True, 0.166667)
+#[pyfunction]
+#[pyo3(name = "as_mesh")]
+pub fn as_mesh_py<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyMesh>> {
+    if let Ok(m) = obj.cast::<PyMesh>() {
+        return Ok(m.clone());
+    }
+    Bound::new(
+        py,
+        PyMesh {
+            inner: mesh_like(py, obj)?,
+        },
+    )
 }
 
 /// The exact orthographic silhouette of ``mesh`` seen along Z_g.
@@ -826,6 +877,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyMesh>()?;
     m.add_class::<PySilhouette>()?;
     m.add_function(wrap_pyfunction!(silhouette_py, m)?)?;
+    m.add_function(wrap_pyfunction!(as_mesh_py, m)?)?;
     m.add_function(wrap_pyfunction!(check_rotation_py, m)?)?;
     m.add_function(wrap_pyfunction!(shapes::shape_icosphere, m)?)?;
     m.add_function(wrap_pyfunction!(shapes::shape_ellipsoid, m)?)?;
