@@ -27,9 +27,9 @@
 use super::trimesh::Mesh;
 use crate::contour::Contour;
 use crate::error::{Error, Result};
-use crate::geometry::outer_boundary::crossing;
-use crate::geometry::outer_boundary::exact::{outer_cycles, Origin, COORD_LIMIT};
+use crate::geometry::outer_boundary::exact::{outer_cycles, Origin};
 use crate::geometry::outer_boundary::walk::{walk_outer_cycles, Layout, Segments};
+use crate::geometry::outer_boundary::{crossing, Snap};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::Vec2;
 use crate::geometry::Vec3;
@@ -297,21 +297,13 @@ fn silhouette_walked_from(
             hi[k] = hi[k].max(q[k]);
         }
     }
-    let origin = [(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5];
-    let half = (hi[0] - lo[0]).max(hi[1] - lo[1]) * 0.5;
-    if !(half > 0.0 && half.is_finite()) {
-        return Err(Error::ZeroProjectedArea);
-    }
-    // integer grid: |q| <= 2^40; adding and removing 1.5 * 2^52 rounds to nearest
-    let inv = 2f64.powi(40 - half.log2().ceil() as i32);
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    let lim = COORD_LIMIT as f64;
+    // the integer grid of the exact walk (|q| <= 2^40)
+    let snap = Snap::of_box(lo, hi).ok_or(Error::ZeroProjectedArea)?;
     let grid: Vec<[i64; 2]> = verts
         .iter()
         .map(|p| {
             let q = project(p);
-            let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
-            [g(q[0], origin[0]), g(q[1], origin[1])]
+            snap.point(q[0], q[1])
         })
         .collect();
     // orientation of every triangle in the projection
@@ -378,12 +370,8 @@ fn silhouette_walked_from(
             .collect();
         outer_cycles(&segs)
     } else {
-        let g = |v: f64, o: f64| (((v - o) * inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
         // the grid is monotonic: the box of all vertices on it
-        let bounds = (
-            [g(lo[0], origin[0]), g(lo[1], origin[1])],
-            [g(hi[0], origin[0]), g(hi[1], origin[1])],
-        );
+        let bounds = (snap.point(lo[0], lo[1]), snap.point(hi[0], hi[1]));
         let (ends, starts, layout) = walk_segments(mesh, &sign, &edge_of, &grid, bounds);
         let segs = Segments {
             points: &grid,

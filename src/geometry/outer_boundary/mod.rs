@@ -20,5 +20,5 @@ pub(crate) mod exact;
 mod points;
 pub(crate) mod walk;
 
-pub(crate) use points::crossing;
 pub use points::outer_boundary;
+pub(crate) use points::{crossing, Snap};

@@ -17,14 +17,14 @@ const WALK_MIN_SEGMENTS: usize = 256;
 /// `inv` the power of two that puts the box's half-size at or below `2^40` (the exact
 /// predicates' [`COORD_LIMIT`]). The grid is monotonic in each coordinate.
 #[derive(Debug, Clone, Copy)]
-struct Snap {
+pub(crate) struct Snap {
     origin: [f64; 2],
     inv: f64,
 }
 
 impl Snap {
     /// The grid of the box `lo`–`hi`; `None` when the box is empty, a point or not finite.
-    fn of_box(lo: [f64; 2], hi: [f64; 2]) -> Option<Self> {
+    pub(crate) fn of_box(lo: [f64; 2], hi: [f64; 2]) -> Option<Self> {
         let origin = [(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5];
         let half = (hi[0] - lo[0]).max(hi[1] - lo[1]) * 0.5;
         if !(half > 0.0 && half.is_finite()) {
@@ -35,7 +35,7 @@ impl Snap {
     }
 
     /// The grid point of `(x, y)`; adding and removing `1.5 · 2^52` rounds to nearest.
-    fn point(&self, x: f64, y: f64) -> [i64; 2] {
+    pub(crate) fn point(&self, x: f64, y: f64) -> [i64; 2] {
         const MAGIC: f64 = 6_755_399_441_055_744.0;
         let lim = COORD_LIMIT as f64;
         let g = |v: f64, o: f64| (((v - o) * self.inv).clamp(-lim, lim) + MAGIC - MAGIC) as i64;
