@@ -532,7 +532,8 @@ class Squeeze:
     True
     """
 
-    #: the object rests between the three fingers, each touching it, the fingers open
+    #: the object rests between the three fingers, each touching it (in the last 10 ms),
+    #: the fingers open
     held: bool
     #: the fingers' common axis radius at rest (the mesh's units)
     delta: float
@@ -544,7 +545,7 @@ class Squeeze:
     #: the largest angular speed (rad/s) and the fingers' speed (mesh units/s) at the end
     spin: float
     closing_speed: float
-    #: fingers touching the object at the end
+    #: fingers touching the object in the last 10 ms
     touching: int
     #: simulated seconds
     seconds: float
@@ -676,11 +677,23 @@ def squeeze(
     dof = [model.jnt_dofadr[j] for j in jid]
     qadr = [model.jnt_qposadr[j] for j in jid]
     n = int(round(seconds / timestep))
-    for _ in range(n):
+    obj = model.body("obj").id
+    # a finger touches when it is in contact at any step of the last 10 ms: soft contacts
+    # chatter, and at the last step a finger resting on the object can be a hair off it
+    # (seen with MuJoCo 3.1: resting δ 0.06 % from the loop's, turned 0.3°, two contacts)
+    tail = n - max(1, int(round(0.01 / timestep)))
+    touching = set()
+    for step in range(n):
         data.qfrc_applied[:] = 0.0
         for k in dof:
             data.qfrc_applied[k] = force
         mujoco.mj_step(model, data)
+        if step >= tail:
+            for k in range(data.ncon):
+                con = data.contact[k]
+                b1, b2 = model.geom_bodyid[con.geom1], model.geom_bodyid[con.geom2]
+                if obj in (b1, b2) and con.dist < 1e-4:
+                    touching.add(b2 if b1 == obj else b1)
     q = np.array([data.qpos[k] for k in qadr])
     delta = float(np.mean(d0 - q)) / s
     quat = np.array(data.qpos[2:6])
@@ -688,13 +701,6 @@ def squeeze(
     mujoco.mju_quat2Mat(mat, quat)
     turn = mat.reshape(3, 3)
     turned = math.degrees(2.0 * math.acos(min(1.0, abs(float(quat[0])) / float(np.linalg.norm(quat)))))
-    obj = model.body("obj").id
-    touching = set()
-    for k in range(data.ncon):
-        con = data.contact[k]
-        b1, b2 = model.geom_bodyid[con.geom1], model.geom_bodyid[con.geom2]
-        if obj in (b1, b2) and con.dist < 1e-4:
-            touching.add(b2 if b1 == obj else b1)
     spin = float(np.linalg.norm(data.qvel[2:5]))
     closing = float(np.max(np.abs([data.qvel[k] for k in dof]))) / s
     at_stop = bool(np.any(q >= travel - 1e-6))
