@@ -345,11 +345,11 @@ fn silhouette_walked_from(
         }
         edge_of.extend_from_slice(&block[..n]);
     }
-    for &e in &topo.others {
+    for (k, &e) in topo.others.iter().enumerate() {
+        let faces =
+            &topo.other_faces[topo.other_offsets[k] as usize..topo.other_offsets[k + 1] as usize];
         let (mut left, mut right) = (false, false);
-        for &fe in
-            &topo.faces[topo.offsets[e as usize] as usize..topo.offsets[e as usize + 1] as usize]
-        {
+        for &fe in faces {
             match side(fe) {
                 1 => left = true,
                 -1 => right = true,

@@ -61,17 +61,17 @@ impl MeshReport {
 /// Undirected edges between merged vertices and, per edge, its triangles (compressed rows).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct EdgeTopology {
-    /// Edge end points as merged vertex ids, `a < b`.
+    /// Edge end points as merged vertex ids, `a < b`, sorted.
     pub(crate) ends: Vec<[u32; 2]>,
-    /// `faces[offsets[e]..offsets[e + 1]]` are the triangles of edge `e`, each as
-    /// `face << 1 | forward`, `forward` when the triangle runs from `a` to `b`.
-    pub(crate) offsets: Vec<u32>,
-    pub(crate) faces: Vec<u32>,
-    /// The edges with exactly two triangles, `[edge, first, second]` (triangles encoded as
-    /// in `faces`), contiguous for the per-view candidate test.
+    /// The edges with exactly two triangles, `[edge, first, second]`, each triangle as
+    /// `face << 1 | forward` (`forward` when the triangle runs from `a` to `b`), contiguous
+    /// for the per-view candidate test. On a closed mesh these are all the edges.
     pub(crate) pairs: Vec<[u32; 3]>,
-    /// The other edges (one triangle, or more than two).
+    /// The other edges (one triangle, or more than two): `others[k]`'s triangles, encoded as
+    /// in `pairs`, are `other_faces[other_offsets[k]..other_offsets[k + 1]]`.
     pub(crate) others: Vec<u32>,
+    pub(crate) other_offsets: Vec<u32>,
+    pub(crate) other_faces: Vec<u32>,
 }
 
 /// A triangle mesh: vertices `(V, 3)`, triangles `(F, 3)` of vertex indices.
@@ -239,12 +239,12 @@ impl Mesh {
             }
         }
         drop(bucket);
-        let kept: Vec<[u32; 3]> = faces
-            .iter()
-            .zip(&bad)
-            .filter(|(_, &b)| !b)
-            .map(|(t, _)| *t)
-            .collect();
+        let mut kept = faces;
+        let mut f = 0;
+        kept.retain(|_| {
+            f += 1;
+            !bad[f - 1]
+        });
         if kept.is_empty() {
             return Err(Error::Mesh {
                 reason: format!(
@@ -255,11 +255,11 @@ impl Mesh {
         let topology = edge_topology(&kept, &merged);
         let (vertex_component, components) = vertex_components(nv, &kept, &merged, |_| true);
         let (mut boundary, mut non_manifold) = (0, 0);
-        for e in 0..topology.ends.len() {
-            match topology.offsets[e + 1] - topology.offsets[e] {
-                1 => boundary += 1,
-                2 => {}
-                _ => non_manifold += 1,
+        for w in topology.other_offsets.windows(2) {
+            if w[1] - w[0] == 1 {
+                boundary += 1;
+            } else {
+                non_manifold += 1;
             }
         }
         let mut lo = [f64::INFINITY; 3];
@@ -568,7 +568,8 @@ fn collinear(v: &[[f64; 3]], t: &[u32; 3]) -> bool {
 fn edge_topology(faces: &[[u32; 3]], merged: &[u32]) -> EdgeTopology {
     // half edges (hi, face << 1 | forward) bucketed by their lower end (a counting sort:
     // linear, where sorting all of them was the slowest step of construction), each bucket
-    // then sorted (a few entries)
+    // then sorted (a few entries) and read off in one pass: a closed mesh's edges all go to
+    // `pairs`, with no per-edge list of triangles
     let nv = merged.len();
     let mut start = vec![0u32; nv + 1];
     for t in faces {
@@ -591,35 +592,35 @@ fn edge_topology(faces: &[[u32; 3]], merged: &[u32]) -> EdgeTopology {
             fill[lo as usize] += 1;
         }
     }
+    drop(fill);
     let n = by_lo.len();
     let mut topo = EdgeTopology {
         ends: Vec::with_capacity(n / 2 + 1),
-        offsets: Vec::with_capacity(n / 2 + 2),
-        faces: Vec::with_capacity(n),
         pairs: Vec::with_capacity(n / 2),
         others: Vec::new(),
+        other_offsets: vec![0],
+        other_faces: Vec::new(),
     };
     for lo in 0..nv {
         let bucket = &mut by_lo[start[lo] as usize..start[lo + 1] as usize];
         small_sort(bucket);
-        let mut prev = u32::MAX;
-        for &(hi, f) in bucket.iter() {
-            if hi != prev {
-                topo.offsets.push(topo.faces.len() as u32);
-                topo.ends.push([lo as u32, hi]);
-                prev = hi;
+        let mut i = 0;
+        while i < bucket.len() {
+            let hi = bucket[i].0;
+            let mut j = i + 1;
+            while j < bucket.len() && bucket[j].0 == hi {
+                j += 1;
             }
-            topo.faces.push(f);
-        }
-    }
-    topo.offsets.push(topo.faces.len() as u32);
-    for e in 0..topo.ends.len() {
-        let (a, b) = (topo.offsets[e] as usize, topo.offsets[e + 1] as usize);
-        if b - a == 2 {
-            topo.pairs
-                .push([e as u32, topo.faces[a], topo.faces[a + 1]]);
-        } else {
-            topo.others.push(e as u32);
+            let e = topo.ends.len() as u32;
+            topo.ends.push([lo as u32, hi]);
+            if j - i == 2 {
+                topo.pairs.push([e, bucket[i].1, bucket[i + 1].1]);
+            } else {
+                topo.others.push(e);
+                topo.other_faces.extend(bucket[i..j].iter().map(|h| h.1));
+                topo.other_offsets.push(topo.other_faces.len() as u32);
+            }
+            i = j;
         }
     }
     topo
