@@ -10,7 +10,9 @@ radius spans about 80 px at 256) run from the same rotation. Printed per run: bo
 reasons and answers' δ, their relative difference, and the camera's δ against the exact
 source's at the camera's own final view (the measurement's part of the difference, apart from
 where the two loops went). ``--noise`` adds grey noise (σ 2), depth noise (σ 0.05) and 5 %
-missing depths.
+missing depths. Last, how many runs of each source ended certified (``"bottom"``): at small
+sizes (``--size 64``: a radius of about 20 px) the camera's δ is noisier than the
+certificate's tolerance and fewer runs certify.
 """
 
 import argparse
@@ -42,6 +44,7 @@ def main():
     noise = dict(noise=2.0, depth_noise=0.05, missing=0.05, seed=1) if args.noise else {}
     g = paper_gripper()
     within, total, by_kind = 0, 0, {}
+    certified = {"exact": 0, "camera": 0}
     t0 = time.process_time()
     for name, mesh in real_like_meshes():
         if args.only and name not in args.only:
@@ -54,6 +57,8 @@ def main():
             dc = cam.answer.delta if cam.answer is not None else math.nan
             here = nearest_feasible(mesh, cam.answer.rotation, g, dc) if cam.answer is not None else math.nan
             rel = dc / de - 1.0
+            certified["exact"] += exact.certified
+            certified["camera"] += cam.certified
             ok = abs(rel) <= 0.01
             within += ok
             total += 1
@@ -67,6 +72,7 @@ def main():
             )
     kinds = ", ".join(f"{k} {a}/{b}" for k, (a, b) in by_kind.items())
     print(f"\nwithin 1 %: {within}/{total} ({kinds}); {time.process_time() - t0:.0f} s CPU")
+    print(f"certified: exact {certified['exact']}/{total}, camera {certified['camera']}/{total}")
 
 
 if __name__ == "__main__":
