@@ -44,6 +44,26 @@ def test_a_sphere_in_perspective_matches_the_closed_form():
         gr.render_rgbd(mesh, np.eye(3), CAM, distance=-1.0)
 
 
+@pytest.mark.parametrize("size, depth_tol, scale_tol", [(64, 0.5, 1.5e-3), (128, 0.25, 6e-4), (256, 0.1, 6e-4)])
+@pytest.mark.parametrize("noisy", [False, True])
+def test_the_rim_depth_of_a_sphere_at_camera_sizes(size, depth_tol, scale_tol, noisy):
+    # a sphere of radius r at distance d, seen by a pinhole at the origin: its silhouette is
+    # the circle of tangent points, at depth d - r^2 / d and of radius r sqrt(1 - r^2 / d^2)
+    # (radius 20, 40 and 80 px here). No pixel sees the rim itself; the one next to it sees
+    # the surface about 1.6 mm in front, which put the contour 0.3-0.4 % small.
+    r, d = 20.0, 400.0
+    f = 1600.0 * size / 256
+    cam = gr.CameraModel(f, f, (size - 1) / 2, (size - 1) / 2)
+    noise = dict(noise=2.0, depth_noise=0.05, missing=0.05, seed=3) if noisy else {}
+    grey, depth = gr.render_rgbd(shapes.icosphere(r, 64), np.eye(3), cam, width=size, height=size, distance=d, **noise)
+    obs = rgbd_observation(grey, depth, cam)
+    err = obs.depth(obs.contour.sample(300)) - (d - r * r / d)
+    assert abs(float(np.median(err))) <= depth_tol
+    assert float(np.abs(err).max()) <= 0.7
+    radius = math.sqrt(obs.contour.area / math.pi)
+    assert radius == pytest.approx(r * math.sqrt(1.0 - (r / d) ** 2), rel=scale_tol)
+
+
 def test_an_rgbd_observation_places_the_contour_at_the_rims_depth():
     meshes = dict(real_like_meshes())
     r0 = random_rotations(1, seed=3)[0]
@@ -54,14 +74,14 @@ def test_an_rgbd_observation_places_the_contour_at_the_rims_depth():
         # one nominal depth would be off by the object's depth range (a few %); the rim's own
         # depth leaves the perspective rim's difference, (r / Z)^2 / 2 per length here
         assert obs.contour.area == pytest.approx(exact.contour.area, rel=0.01)
-        # contact depths from the depth image (along the optical axis from the camera): near
-        # the rim the surface turns away from the camera, so the deepest pixel next to the
-        # silhouette is a little in front of the rim (here 1-2 mm of a 40 mm object), and the
-        # perspective rim is r^2 / Z = 1 mm nearer the camera than the orthographic one
+        # contact depths from the depth image (along the optical axis from the camera),
+        # extrapolated to the rim: the perspective rim is up to r^2 / Z = 1 mm nearer the
+        # camera than the orthographic one (the deepest pixel next to the silhouette, which
+        # the observation took before, was 1-2 mm further in front)
         g = gr.plan_2d(exact.contour, paper_gripper()).best
         z_img = obs.depth(np.asarray(g.contacts)) - 400.0
         z_rim = exact.silhouette.depth_at(np.asarray(g.contacts))
-        np.testing.assert_allclose(z_img, z_rim, atol=3.0)
+        np.testing.assert_allclose(z_img, z_rim, atol=1.5)
         assert np.all(z_img <= z_rim + 0.5)
     with pytest.raises(gr.InvalidInputError, match="depth"):
         rgbd_observation(grey, depth[:10], CAM)

@@ -7,17 +7,24 @@ along the fingers into an :class:`~graspar_rs.viewpoint.sources.Observation`:
 2. perspective: each contour point ``(u, v)`` is back-projected at the depth of the object
    there, ``X = (u − cx) z / fx``, ``Y = (v − cy) z / fy``, so the contour is in metric
    gripper-plane coordinates at the rim's own depth and not scaled by one nominal depth. The
-   depth ``z`` is the largest valid depth of the depth image within ``rim_window`` pixels of
-   the point (the rim is the deepest surface seen near the silhouette), so missing pixels
-   and pixels off the object are skipped, averaged along the outline over
-   ``2 rim_window + 1`` pixels on either side (the window's maximum jumps from pixel to
-   pixel; unsmoothed, those jumps put sub-pixel wiggles, and shallow spurious bowls, into
-   the back-projected outline). The planner treats the fingers as parallel to the
+   rim itself is seen edge-on, so no pixel holds its depth: the pixels just inside the
+   silhouette see the surface in front of it, by ``√(2 ρ s)`` at a distance ``s`` inside a
+   rim whose surface curves with radius ``ρ`` (1–2 mm for a 20 mm lump at 400 mm, half a
+   pixel in). So ``z`` is extrapolated to the contour: the valid depths within
+   ``3 rim_window`` pixels inside the point, across a band of ±1.5 pixels along it, are fitted
+   by ``z = a + b √s + c s + d t`` (``s`` the distance inside, ``t`` along the outline;
+   a smooth rim has ``b ≠ 0``, an edge ``b = 0``) and ``z = a``; where there are too few
+   depths for the fit, the largest valid depth within ``rim_window`` pixels (the rim is the
+   deepest surface seen near the silhouette) stands in. The depths are then averaged along
+   the outline over ``2 rim_window + 1`` pixels on either side (sub-pixel wiggles of the
+   back-projected outline would put shallow spurious bowls into δ(θ)). On a sphere of 20 mm
+   at 400 mm the rim depth is off by 0.4 / 0.12 / 0.05 mm at a radius of 20 / 40 / 80 pixels,
+   where the deepest pixel was 1.6 / 1.7 / 0.9 mm in front. The planner treats the fingers as parallel to the
    optical axis (orthographic); what remains of perspective is the difference between the
    rim seen from a point and the rim seen along parallel rays, of relative order
    ``(r / Z)² / 2`` for an object of radius ``r`` at depth ``Z``;
-3. the contacts' rim depths come from the depth image the same way, at the pixels where the
-   contacts are seen.
+3. a contact's rim depth is the outline's, interpolated between the two back-projected
+   outline points nearest to it.
 
 :class:`RgbdViewSource` renders those images of a mesh with the simulated camera of
 :func:`graspar_rs.render_rgbd` (ray casts on parry's bounding-volume tree, optional noise
@@ -55,6 +62,50 @@ def _rim_depth(depth: np.ndarray, uv: np.ndarray, window: int) -> np.ndarray:
     return best
 
 
+def _rim_depth_fit(depth: np.ndarray, uv: np.ndarray, inward: np.ndarray, reach: int, lateral: float = 1.5) -> np.ndarray:
+    """The depth of the rim at each contour point ``uv`` (pixels, with unit ``inward``
+    normals), extrapolated from the valid depths inside it: least squares of
+    ``z = a + b √s + c s + d t`` over the pixels at a distance ``0.25 < s ≤ reach`` inside and
+    ``|t| ≤ lateral`` along, once more without those off by more than three times the first
+    fit's RMS (a stray pixel of the background); ``a``, or NaN where fewer than 8 pixels
+    (or a singular fit) leave it undetermined."""
+    h, w = depth.shape
+    r = np.arange(-reach, reach + 1)
+    dc, dr = (a.ravel() for a in np.meshgrid(r, r))
+    base = np.rint(uv).astype(int)
+    col, row = base[:, :1] + dc[None, :], base[:, 1:] + dr[None, :]
+    on = (col >= 0) & (col < w) & (row >= 0) & (row < h)
+    z = np.full(col.shape, np.nan)
+    z[on] = depth[row[on], col[on]]
+    ox, oy = col - uv[:, :1], row - uv[:, 1:]
+    s = ox * inward[:, :1] + oy * inward[:, 1:]
+    t = oy * inward[:, :1] - ox * inward[:, 1:]
+    use = np.isfinite(z) & (s > 0.25) & (s <= reach) & (np.abs(t) <= lateral)
+    X = np.stack([np.ones_like(s), np.sqrt(np.clip(s, 0.0, None)), s, t], axis=-1)
+    zz = np.where(use, z, 0.0)
+    out = np.full(len(uv), np.nan)
+    for _ in range(2):
+        W = use.astype(float)
+        A = np.einsum("nk,nki,nkj->nij", W, X, X)
+        b = np.einsum("nk,nki,nk->ni", W, X, zz)
+        ok = W.sum(axis=1) >= 8
+        if ok.any():
+            ok[ok] = np.linalg.cond(A[ok]) < 1e10
+        if not ok.any():
+            return out
+        coef = np.zeros((len(uv), 4))
+        coef[ok] = np.linalg.solve(A[ok], b[ok][..., None])[..., 0]
+        res = np.where(use, zz - np.einsum("nki,ni->nk", X, coef), 0.0)
+        rms = np.sqrt((res**2).sum(axis=1) / np.maximum(W.sum(axis=1), 1.0))
+        out = np.where(ok, coef[:, 0], np.nan)
+        use = use & (np.abs(res) <= 3.0 * rms[:, None] + 1e-12)
+    # the rim is the deepest surface near the silhouette, and no further beyond the deepest
+    # depth used than the depths used spread (a fit that extrapolates more is not believed)
+    hi = np.where(use, z, -np.inf).max(axis=1)
+    lo = np.where(use, z, np.inf).min(axis=1)
+    return np.clip(out, hi, hi + (hi - lo))
+
+
 def rgbd_observation(
     grey: Any,
     depth: Any,
@@ -85,7 +136,9 @@ def rgbd_observation(
     smoothing, control_points : optional
         As in :meth:`Contour.from_points`, for the back-projected outline.
     rim_window : int, default 2
-        Pixels around a contour point searched for the rim's depth.
+        The rim's depth is fitted to the depths up to ``3 rim_window`` pixels inside a
+        contour point (where too few: the largest within ``rim_window`` pixels), then
+        averaged along the outline over ``2 rim_window + 1`` pixels on either side.
     samples : int, optional
         Contour points back-projected (default: about two per pixel of outline).
 
@@ -118,8 +171,11 @@ def rgbd_observation(
     depth = np.where(depth > 0, depth, np.nan)
     px = Contour.from_image(grey, threshold=threshold, bright_object=bright_object, adaptive_window=adaptive_window)
     n = samples if samples is not None else int(max(200, min(2000, 2 * px.length)))
-    uv = px.sample(n)
-    z = _rim_depth(depth, uv, rim_window)
+    x = np.arange(n) / n
+    uv = px.evaluate(x)
+    # the rim is the deepest surface near the silhouette: a facet seen nearly edge-on shows
+    # its rim in a pixel or two that no fit of the pixels inside follows
+    z = np.fmax(_rim_depth_fit(depth, uv, px.normal(x), 3 * rim_window), _rim_depth(depth, uv, rim_window))
     ok = np.isfinite(z)
     if ok.sum() < max(8, n // 2):
         raise InvalidInputError(
@@ -140,16 +196,19 @@ def rgbd_observation(
     (fx, fy), (cx, cy) = (camera.fx, camera.fy), (camera.cx, camera.cy)
     xy = np.c_[(uv[:, 0] - cx) * z / fx, (uv[:, 1] - cy) * z / fy]
     contour = Contour.from_points(xy, smoothing=smoothing, control_points=control_points)
-    z_mid = float(np.median(z))
 
     def rim(points: np.ndarray) -> np.ndarray:
+        # the outline's depth between the two back-projected outline points nearest to each
         p = np.asarray(points, dtype=float).reshape(-1, 2)
-        zz = np.full(len(p), z_mid)
-        for _ in range(3):  # the pixel a plane point is seen at depends on its depth
-            uvp = np.c_[cx + fx * p[:, 0] / zz, cy + fy * p[:, 1] / zz]
-            found = _rim_depth(depth, uvp, rim_window + 1)
-            zz = np.where(np.isfinite(found), found, zz)
-        return zz
+        d2 = ((p[:, None, :] - xy[None, :, :]) ** 2).sum(axis=2)
+        k = np.argmin(d2, axis=1)
+        rows = np.arange(len(p))
+        prev, nxt = (k - 1) % n, (k + 1) % n
+        j = np.where(d2[rows, prev] < d2[rows, nxt], prev, nxt)
+        a, b = xy[k], xy[j]
+        ab = b - a
+        t = np.clip(((p - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-300), 0.0, 1.0)
+        return (1.0 - t) * z[k] + t * z[j]
 
     return Observation(contour=contour, depth=rim, image=grey)
 
