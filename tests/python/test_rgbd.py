@@ -11,6 +11,7 @@ import graspar_rs as gr
 from graspar_rs import shapes
 from graspar_rs.simulation import paper_gripper, random_rotations, real_like_meshes
 from graspar_rs.viewpoint import MeshViewSource, RgbdViewSource, ViewpointLoop, rgbd_observation
+from oracles import neighbour_drop
 
 CAM = gr.CameraModel(1600.0, 1600.0, 127.5, 127.5)
 
@@ -116,6 +117,30 @@ def test_the_loop_through_the_rgbd_camera_reaches_the_exact_sources_bottom(name,
         # uncertified camera run can wander on past the radius of the exact run's certificate
         assert cam.answer is not None and cam.answer.feasible
         assert cam.answer.delta == pytest.approx(exact.answer.delta, rel=0.01) or cam.answer.delta < exact.answer.delta
+
+
+@pytest.mark.parametrize("name", ["pebble 1", "pebble 4", "lump 5"])
+def test_a_bottom_the_camera_certifies_is_one_for_the_exact_source(name):
+    # 128² puts the object's radius at about 40 px; the camera's gradients are estimates
+    # (rim depths from the depth image), its certificates must hold all the same: the exact
+    # source's bowl, followed by the oracle's own tracking, falls by at most the tolerance
+    # within the certificate's radius of the camera's answer
+    mesh = dict(real_like_meshes())[name]
+    g = paper_gripper()
+    cam_model = gr.CameraModel(800.0, 800.0, 63.5, 63.5)
+    certified = 0
+    for r0 in random_rotations(2, seed=40):
+        source = RgbdViewSource(mesh, cam_model, width=128, height=128, distance=400.0)
+        cam = ViewpointLoop(source, g, strategy="adaptive").run(r0)
+        if not cam.certified:
+            continue
+        certified += 1
+        plan = gr.plan_2d(MeshViewSource(mesh, cam.answer.rotation).observe().contour, g)
+        exact = min((q for q in plan.grasps if str(q.kind) == "feasible" and q.within_limits), key=lambda q: abs(q.delta - cam.answer.delta))
+        assert exact.delta == pytest.approx(cam.answer.delta, rel=5e-3)
+        ratio, where = neighbour_drop(mesh, g, cam.answer.rotation, exact)
+        assert ratio >= 1.0 - 5e-3, (name, where)
+    assert certified >= 1
 
 
 @pytest.mark.parametrize("name", ["pebble 1", "lump 5"])
