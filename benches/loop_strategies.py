@@ -5,6 +5,7 @@ the adaptive rule; every certified bottom checked by an independent tracking of 
     python benches/loop_strategies.py [--starts 3] [--seed 1] [--out benches/out/loop_strategies.json]
     python benches/loop_strategies.py --paper        # the paper's runs against a brute-force bottom
     python benches/loop_strategies.py --physics 8    # MuJoCo squeezes on convex shapes, 8 starts each
+    python benches/loop_strategies.py --physics 3 --camera 128   # the same through a 128² RGB-D camera
 
 Objects: ``graspar_rs.simulation.real_like_meshes()`` (7 smooth pebbles, 7 faceted rocks, 7
 non-convex lumps, each scaled to a 20 mm bounding radius), the paper's gripper (60 mm open,
@@ -128,9 +129,11 @@ def paper():
                   f"δ = {b.delta:.4f} ({(b.delta / bottom - 1) * 100:+.2f} % of the bottom)")
 
 
-def physics(starts, seed):
+def physics(starts, seed, camera=0):
     """MuJoCo squeezes on the recommended grasps of convex shapes (smooth ellipsoids,
-    faceted rocks), and from the first view's best grasp."""
+    faceted rocks), and from the first view's best grasp. ``camera`` > 0: the loop sees the
+    object through a simulated RGB-D camera of that many pixels a side (object at 400 mm,
+    focal length 1600 px × camera / 256: a radius of about 80 px at 256)."""
     from graspar_rs import shapes
     from graspar_rs.simulation import squeeze
 
@@ -145,7 +148,15 @@ def physics(starts, seed):
     rows = []
     for k, (name, mesh) in enumerate(objs):
         for r0 in random_rotations(starts, seed=seed * 100 + k):
-            res = ViewpointLoop(MeshViewSource(mesh), g, strategy="adaptive").run(r0)
+            if camera:
+                from graspar_rs.viewpoint import RgbdViewSource
+
+                f = 1600.0 * camera / 256
+                model = gr.CameraModel(f, f, (camera - 1) / 2, (camera - 1) / 2)
+                source = RgbdViewSource(mesh, model, width=camera, height=camera, distance=400.0)
+            else:
+                source = MeshViewSource(mesh)
+            res = ViewpointLoop(source, g, strategy="adaptive").run(r0)
             a = res.answer
             if a is None:
                 rows.append((name, res.reason, False, None, None, None))
@@ -176,12 +187,13 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--paper", action="store_true", help="only the paper's runs against a brute-force bottom")
     ap.add_argument("--physics", type=int, default=0, metavar="N", help="only the MuJoCo squeezes, N starts per shape")
+    ap.add_argument("--camera", type=int, default=0, metavar="SIZE", help="with --physics: through a SIZE² RGB-D camera")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "out", "loop_strategies.json"))
     args = ap.parse_args()
     if args.paper:
         return paper()
     if args.physics:
-        return physics(args.physics, args.seed)
+        return physics(args.physics, args.seed, args.camera)
     compare(args.starts, args.seed, args.out)
 
 
