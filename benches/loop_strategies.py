@@ -24,7 +24,7 @@ import numpy as np
 
 import graspar_rs as gr
 from graspar_rs.simulation import paper_gripper, random_rotations, real_like_meshes
-from graspar_rs.viewpoint import MeshViewSource, ViewpointLoop
+from graspar_rs.viewpoint import MeshViewSource, RgbdViewSource, ViewpointLoop
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
 from oracles import neighbour_drop  # noqa: E402  (the tests' independent bowl tracking)
@@ -145,14 +145,12 @@ def physics(starts, seed, camera=0):
     objs = [(f"ellipsoid 1:{b}:{c}", scaled(shapes.ellipsoid(1.0, b, c, 24))) for b, c in ((0.8, 0.6), (0.85, 0.7), (0.9, 0.55))]
     objs += [(f"rock {n} pts #{s}", scaled(shapes.rock(1.0, n, s))) for n, s in ((24, 8), (40, 3), (64, 5), (96, 2))]
     g = paper_gripper()
+    f = 1600.0 * camera / 256
+    model = gr.CameraModel(f, f, (camera - 1) / 2, (camera - 1) / 2) if camera else None
     rows = []
     for k, (name, mesh) in enumerate(objs):
         for r0 in random_rotations(starts, seed=seed * 100 + k):
-            if camera:
-                from graspar_rs.viewpoint import RgbdViewSource
-
-                f = 1600.0 * camera / 256
-                model = gr.CameraModel(f, f, (camera - 1) / 2, (camera - 1) / 2)
+            if model is not None:
                 source = RgbdViewSource(mesh, model, width=camera, height=camera, distance=400.0)
             else:
                 source = MeshViewSource(mesh)

@@ -10,9 +10,9 @@ radius spans about 80 px at 256) run from the same rotation. Printed per run: bo
 reasons and answers' δ, their relative difference, and the camera's δ against the exact
 source's at the camera's own final view (the measurement's part of the difference, apart from
 where the two loops went). ``--noise`` adds grey noise (σ 2), depth noise (σ 0.05) and 5 %
-missing depths. Last, how many runs of each source ended certified (``"bottom"``): at small
-sizes (``--size 64``: a radius of about 20 px) the camera's δ is noisier than the
-certificate's tolerance and fewer runs certify.
+missing depths. Last, how many runs of each source ended certified (``"bottom"``): the
+camera's gradients, from rim depths read off the depth image, are rougher than the exact
+source's, and fewer of its runs certify (docs/limitations.md).
 """
 
 import argparse

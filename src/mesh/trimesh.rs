@@ -58,7 +58,8 @@ impl MeshReport {
     }
 }
 
-/// Undirected edges between merged vertices and, per edge, its triangles (compressed rows).
+/// Undirected edges between merged vertices and their triangles: edges of two triangles as
+/// one flat list, the others (boundary, non-manifold) with compressed rows of triangles.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct EdgeTopology {
     /// Edge end points as merged vertex ids, `a < b`, sorted.

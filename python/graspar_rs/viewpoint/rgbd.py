@@ -68,7 +68,8 @@ def _rim_depth_fit(depth: np.ndarray, uv: np.ndarray, inward: np.ndarray, reach:
     ``z = a + b √s + c s + d t`` over the pixels at a distance ``0.25 < s ≤ reach`` inside and
     ``|t| ≤ lateral`` along, once more without those off by more than three times the first
     fit's RMS (a stray pixel of the background); ``a``, or NaN where fewer than 8 pixels
-    (or a singular fit) leave it undetermined."""
+    (or a singular fit) leave it undetermined. ``a`` is kept between the deepest of the
+    depths the outlier test kept and that depth plus their spread."""
     h, w = depth.shape
     r = np.arange(-reach, reach + 1)
     dc, dr = (a.ravel() for a in np.meshgrid(r, r))
@@ -100,7 +101,7 @@ def _rim_depth_fit(depth: np.ndarray, uv: np.ndarray, inward: np.ndarray, reach:
         out = np.where(ok, coef[:, 0], np.nan)
         use = use & (np.abs(res) <= 3.0 * rms[:, None] + 1e-12)
     # the rim is the deepest surface near the silhouette, and no further beyond the deepest
-    # depth used than the depths used spread (a fit that extrapolates more is not believed)
+    # kept depth than the kept depths spread (a fit that extrapolates more is not believed)
     hi = np.where(use, z, -np.inf).max(axis=1)
     lo = np.where(use, z, np.inf).min(axis=1)
     return np.clip(out, hi, hi + (hi - lo))
